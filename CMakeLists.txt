@@ -1,0 +1,42 @@
+cmake_minimum_required(VERSION 3.25)
+project(auvnet VERSION 0.1.0 LANGUAGES C CXX)  # C: FindHDF5 probes with a C compiler
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+option(AUVNET_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(AUVNET_BUILD_APPS "Build the command-line tools" ON)
+
+# Installed libraries find their siblings; installed apps find the libraries.
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+
+# Presets ship in data/configs; the tools look in the source tree first, then the install.
+set(AUVNET_SOURCE_CONFIG_DIR "${PROJECT_SOURCE_DIR}/data/configs")
+set(AUVNET_INSTALL_CONFIG_DIR "${CMAKE_INSTALL_FULL_DATADIR}/auvnet/configs")
+
+add_subdirectory(lib)
+if(AUVNET_BUILD_APPS)
+  add_subdirectory(apps)
+endif()
+if(AUVNET_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+install(DIRECTORY data/configs/ DESTINATION ${CMAKE_INSTALL_DATADIR}/auvnet/configs)
+install(EXPORT auvnetTargets NAMESPACE auvnet:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/auvnet)
+configure_package_config_file(cmake/auvnetConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/auvnetConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/auvnet)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/auvnetConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/auvnetConfig.cmake ${PROJECT_BINARY_DIR}/auvnetConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/auvnet)

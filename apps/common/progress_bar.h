@@ -1,0 +1,58 @@
+#pragma once
+// A one-line progress bar with ETA on stderr for the command-line tools. On a terminal it redraws
+// in place; otherwise (logs, CI) it prints nothing and lets the tool's own lines show progress.
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <string>
+
+namespace auvnet::apps {
+
+class ProgressBar {
+ public:
+  explicit ProgressBar(size_t total) : total_(total), interactive_(::isatty(STDERR_FILENO) != 0) {}
+
+  // Prints a line above the bar (the bar is redrawn below it).
+  void print(const std::string& line) {
+    clear();
+    std::fprintf(stdout, "%s\n", line.c_str());
+    std::fflush(stdout);
+    draw();
+  }
+
+  void advance(const std::string& label) {
+    ++done_;
+    label_ = label;
+    draw();
+  }
+
+  void finish() { clear(); }
+
+ private:
+  void clear() {
+    if (interactive_) std::fprintf(stderr, "\r\033[2K");
+  }
+
+  void draw() {
+    if (!interactive_) return;
+    constexpr int kWidth = 30;
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    const double fraction = total_ == 0 ? 1.0 : static_cast<double>(done_) / static_cast<double>(total_);
+    const int filled = static_cast<int>(fraction * kWidth);
+    std::string bar(static_cast<size_t>(filled), '=');
+    bar.resize(kWidth, ' ');
+    const double eta = done_ == 0 ? 0.0 : elapsed / static_cast<double>(done_) * static_cast<double>(total_ - done_);
+    std::fprintf(stderr, "\r\033[2K[%s] %zu/%zu  %.0fs elapsed, ETA %.0fs  %s", bar.c_str(), done_, total_,
+                 elapsed, eta, label_.c_str());
+    std::fflush(stderr);
+  }
+
+  size_t total_;
+  size_t done_ = 0;
+  bool interactive_;
+  std::string label_;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+};
+
+}  // namespace auvnet::apps

@@ -1,0 +1,37 @@
+#pragma once
+// Prior targets of the prior loss (paper Sec. 3.2, supplementary Sec. 2): per point, the target
+// chart mask(s) and the target UV that initialise the UV mapper and the masker. One named prior
+// per dataset, all registered in one table (prior.cpp), so a preset names its prior by string.
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "auvnet/geometry/point_cloud.h"
+
+namespace auvnet::geometry {
+
+using MaskMatrix = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+using UvMatrix = Eigen::Matrix<float, Eigen::Dynamic, 2, Eigen::RowMajor>;
+
+struct PriorTargets {
+  MaskMatrix masks;  // #P by charts, each entry 0 or 1, each row sums to 1
+  UvMatrix uv;       // #P by 2 target UV coordinates
+};
+
+struct Prior {
+  std::string name;         // registry key, e.g. "shapenet-cars"
+  int charts = 2;           // number of chart masks (basis generators): 2, or 4 for chairs
+  std::string uv_target;    // which UV target applies, e.g. "(x, z)"
+  std::string description;  // the mask rule in one line
+  // Computes the targets for one shape's points (in the dataset's normalised frame); `shape`
+  // names the shape in errors.
+  PriorTargets (*compute)(const PointCloud& cloud, const std::string& shape) = nullptr;
+};
+
+// Every registered prior, in a fixed order.
+const std::vector<Prior>& prior_table();
+
+// The prior called `name`; throws GeometryError listing the known names when there is none.
+const Prior& find_prior(const std::string& name);
+
+}  // namespace auvnet::geometry

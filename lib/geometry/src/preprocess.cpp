@@ -1,0 +1,91 @@
+#include "auvnet/geometry/preprocess.h"
+
+#include <chrono>
+#include <nlohmann/json.hpp>
+
+#include "auvnet/geometry/dataset.h"
+#include "auvnet/geometry/error.h"
+#include "auvnet/geometry/import.h"
+#include "auvnet/geometry/neighbours.h"
+#include "auvnet/geometry/prior.h"
+#include "auvnet/geometry/sample.h"
+#include "auvnet/geometry/voxelize.h"
+#include "random.h"
+
+namespace auvnet::geometry {
+
+std::string PreprocessSettings::to_json() const {
+  if (points <= 0) throw GeometryError("the point count must be positive");
+  if (voxel_resolution <= 0) throw GeometryError("the voxel resolution must be positive");
+  if (!(neighbour_radius > 0.0f)) throw GeometryError("the neighbour radius must be positive");
+  if (neighbours_per_point < 0) throw GeometryError("the neighbours per point must not be negative");
+  const nlohmann::json json = {
+      {"source_up", axis_name(source.up)}, {"source_front", axis_name(source.front)},
+      {"up", axis_name(target.up)},        {"front", axis_name(target.front)},
+      {"points", points},                  {"voxel_resolution", voxel_resolution},
+      {"neighbour_radius", neighbour_radius}, {"neighbours_per_point", neighbours_per_point},
+      {"seed", seed},                      {"prior", prior},
+      {"texture", texture.string()}};
+  return json.dump();
+}
+
+namespace {
+
+class Stopwatch {
+ public:
+  // Seconds since construction or the previous call.
+  double lap() {
+    const auto now = std::chrono::steady_clock::now();
+    const double seconds = std::chrono::duration<double>(now - last_).count();
+    last_ = now;
+    return seconds;
+  }
+
+ private:
+  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+};
+
+}  // namespace
+
+StageTimes preprocess_shape(const ShapeSource& source, const std::filesystem::path& dataset,
+                            const PreprocessSettings& settings,
+                            const std::function<void(const std::string&)>& warn) {
+  StageTimes times;
+  Stopwatch clock;
+  ShapeRecord record;
+  record.name = source.name;
+  record.source = std::filesystem::absolute(source.mesh).lexically_normal();  // usable from anywhere
+  record.settings = settings.to_json();
+
+  ImportOptions import;
+  import.texture_override = settings.texture;
+  import.warn = warn;
+  Mesh mesh = load_mesh(source.mesh, import);
+  record.material_count = static_cast<int>(mesh.materials.size());
+  record.transform = unit_cube_transform(mesh, settings.source, settings.target);
+  transform_mesh(mesh, record.transform);
+  times.load = clock.lap();
+
+  const std::uint64_t seed = derive_seed(settings.seed, source.name);
+  record.cloud = sample_surface(mesh, settings.points, seed);
+  times.sample = clock.lap();
+
+  record.voxels = voxelize(record.cloud, settings.voxel_resolution);
+  times.voxelise = clock.lap();
+
+  record.neighbours = find_neighbours(record.cloud.points, settings.neighbour_radius,
+                                      settings.neighbours_per_point, seed + 1);
+  times.neighbours = clock.lap();
+
+  if (!settings.prior.empty()) {
+    record.prior = settings.prior;
+    record.prior_targets = find_prior(settings.prior).compute(record.cloud, source.name);
+  }
+  times.prior = clock.lap();
+
+  write_shape(shape_file(dataset, source.name), record);
+  times.write = clock.lap();
+  return times;
+}
+
+}  // namespace auvnet::geometry

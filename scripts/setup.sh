@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# Installs every Debian 12 package auvnet needs, then configures and builds it in ./build.
+# Usage: scripts/setup.sh            (as root, or with sudo available)
+# The test command that follows is: ctest --test-dir build --output-on-failure -j2
+set -euo pipefail
+
+PACKAGES=(
+  build-essential cmake ninja-build pkg-config
+  # geometry layer
+  libeigen3-dev libnanoflann-dev libcgal-dev libgmp-dev libmpfr-dev libboost-dev
+  libassimp-dev libhdf5-dev
+  libopencv-dev
+  # apps: CLI parsing, presets, logging, JSON manifests
+  libcli11-dev libtomlplusplus-dev libspdlog-dev libfmt-dev nlohmann-json3-dev
+  # learner: LibTorch runs its matrix products through libblas.so.3; the OpenMP OpenBLAS
+  # is several times faster than the reference BLAS that is chosen otherwise.
+  libtorch-dev libopenblas0-openmp
+  # tests: GoogleTest, and h5py to check that the reference PyTorch code can read our files
+  libgtest-dev python3-h5py python3-numpy
+)
+
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${PACKAGES[@]}"
+
+cd "$(dirname "$0")/.."
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release
+cmake --build build -j"$(nproc)"

@@ -1,0 +1,44 @@
+find_package(GTest REQUIRED)
+# Debian's python3 (with python3-h5py), not another interpreter that happens to be first on PATH.
+find_program(AUVNET_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+find_program(AUVNET_PYTHON python3)
+include(GoogleTest)
+
+# Real data shared beside the project (../shared/data); tests that need it skip when it is absent.
+set(AUVNET_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data")
+
+add_executable(geometry_tests
+  geometry/dataset_test.cpp
+  geometry/frame_test.cpp
+  geometry/import_test.cpp
+  geometry/neighbours_test.cpp
+  geometry/preprocess_test.cpp
+  geometry/prior_chairs_test.cpp
+  geometry/prior_test.cpp
+  geometry/sample_test.cpp
+  geometry/test_meshes.cpp
+  geometry/texture_lookup_test.cpp
+  geometry/voxelize_test.cpp
+)
+target_include_directories(geometry_tests PRIVATE geometry)
+target_compile_definitions(geometry_tests PRIVATE AUVNET_SHARED_DATA_DIR="${AUVNET_SHARED_DATA_DIR}")
+find_package(nlohmann_json CONFIG REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS imgcodecs)
+target_link_libraries(geometry_tests PRIVATE auvnet::geometry opencv_imgcodecs nlohmann_json::nlohmann_json
+  GTest::gtest GTest::gtest_main)
+gtest_discover_tests(geometry_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} DISCOVERY_TIMEOUT 60)
+
+# The reference PyTorch code reads datasets with h5py: check that it reads ours unchanged.
+if(AUVNET_PYTHON)
+  add_test(NAME reference_reader_reads_our_files
+    COMMAND ${CMAKE_COMMAND} -E env AUVNET_PREPROCESS=$<TARGET_FILE:auv-preprocess>
+            ${AUVNET_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/interop/read_with_h5py.py
+            ${CMAKE_CURRENT_BINARY_DIR}/interop ${AUVNET_SHARED_DATA_DIR})
+endif()
+
+# The library is meant to be linked into other mesh tools: install it, then build and run a
+# separate project that finds it with find_package(auvnet).
+add_test(NAME installed_package_links_into_a_consumer
+  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer -DDATA_DIR=${AUVNET_SHARED_DATA_DIR}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
