@@ -20,7 +20,8 @@ add_executable(geometry_tests
   geometry/texture_lookup_test.cpp
   geometry/voxelize_test.cpp
 )
-target_include_directories(geometry_tests PRIVATE geometry)
+# src/: the tests of internal helpers (the chair seat height) include their private headers.
+target_include_directories(geometry_tests PRIVATE geometry ${PROJECT_SOURCE_DIR}/lib/geometry/src)
 target_compile_definitions(geometry_tests PRIVATE AUVNET_SHARED_DATA_DIR="${AUVNET_SHARED_DATA_DIR}")
 find_package(nlohmann_json CONFIG REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS imgcodecs)

@@ -36,10 +36,6 @@ geo::ShapeRecord small_record() {
   return r;
 }
 
-std::string contents(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
 
 }  // namespace
 
@@ -73,7 +69,7 @@ TEST(Dataset, SameRecordGivesByteIdenticalFiles) {
   geo::write_shape(dir / "a.hdf5", r);
   std::this_thread::sleep_for(std::chrono::milliseconds(1100));  // a stored time stamp would differ
   geo::write_shape(dir / "b.hdf5", r);
-  EXPECT_EQ(contents(dir / "a.hdf5"), contents(dir / "b.hdf5"));
+  EXPECT_EQ(auvnet::test::read_file(dir / "a.hdf5"), auvnet::test::read_file(dir / "b.hdf5"));
 }
 
 TEST(Dataset, FailedWriteLeavesTheOldFileAndNoTemporary) {
@@ -85,7 +81,7 @@ TEST(Dataset, FailedWriteLeavesTheOldFileAndNoTemporary) {
                  throw geo::GeometryError("disk full");
                }),
                geo::GeometryError);
-  EXPECT_EQ(contents(target), "old");
+  EXPECT_EQ(auvnet::test::read_file(target), "old");
   EXPECT_EQ(std::distance(fs::directory_iterator(dir.path()), fs::directory_iterator()), 1);
 }
 

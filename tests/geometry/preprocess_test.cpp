@@ -25,10 +25,6 @@ geo::PreprocessSettings small_settings() {
   return settings;
 }
 
-std::string contents(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
 
 }  // namespace
 
@@ -99,12 +95,12 @@ TEST(PreprocessBatch, BadFilesFailAloneAndGoodOnesAreKept) {
   EXPECT_EQ(good.cloud.size(), 2000);
 
   // A re-run keeps complete shapes untouched and only retries the failed ones.
-  const std::string before = contents(geo::shape_file(out, "good"));
+  const std::string before = auvnet::test::read_file(geo::shape_file(out, "good"));
   results = geo::preprocess_batch(shapes, out, settings, 1, {});
   for (const auto& r : results) {
     if (r.source.name == "good") EXPECT_EQ(r.outcome, geo::Outcome::skipped);
   }
-  EXPECT_EQ(contents(geo::shape_file(out, "good")), before);
+  EXPECT_EQ(auvnet::test::read_file(geo::shape_file(out, "good")), before);
 
   // Other settings redo the shape.
   auto denser = settings;
@@ -124,9 +120,9 @@ TEST(PreprocessBatch, SameSeedGivesByteIdenticalDatasets) {
   geo::preprocess_batch(shapes, dir / "b", settings, 2, {});
   settings.seed = 6;
   geo::preprocess_batch(shapes, dir / "c", settings, 1, {});
-  const std::string a = contents(geo::shape_file(dir / "a", "box"));
-  EXPECT_EQ(a, contents(geo::shape_file(dir / "b", "box")));
-  EXPECT_NE(a, contents(geo::shape_file(dir / "c", "box")));
+  const std::string a = auvnet::test::read_file(geo::shape_file(dir / "a", "box"));
+  EXPECT_EQ(a, auvnet::test::read_file(geo::shape_file(dir / "b", "box")));
+  EXPECT_NE(a, auvnet::test::read_file(geo::shape_file(dir / "c", "box")));
 }
 
 TEST(PreprocessBatch, RealCarsInTheShapenetCarFrame) {

@@ -1,7 +1,7 @@
 // The ShapeNet chairs prior (supplementary Sec. 2.6) on a synthetic chair with a known seat height:
 // seat slab, back and four legs sampled on a grid with outward normals, facing +x, up +y, in the
 // unit cube. Expected values are worked out by hand from the paper's formulas.
-#include "../../lib/geometry/src/prior_chairs.h"
+#include "prior_chairs.h"  // the seat height, internal to the library
 
 #include <gtest/gtest.h>
 
@@ -11,15 +11,14 @@
 #include <vector>
 
 #include "auvnet/geometry/error.h"
+#include "test_meshes.h"
 #include "auvnet/geometry/prior.h"
 
 namespace auvnet::geometry {
 namespace {
 
-struct Sample {
-  Eigen::RowVector3f p;
-  Eigen::RowVector3f n;
-};
+using test::cloud_of;
+using test::Sample;
 
 Eigen::RowVector3f v3(float x, float y, float z) { return Eigen::RowVector3f(x, y, z); }
 
@@ -62,17 +61,6 @@ std::vector<Sample> synthetic_chair() {
   std::vector<Sample> samples = chair_back_and_legs();
   add_box(samples, {-0.25, -0.05, -0.25}, {0.25, 0.0, 0.25}, 0.05);  // seat slab
   return samples;
-}
-
-PointCloud cloud_of(const std::vector<Sample>& samples) {
-  PointCloud cloud;
-  cloud.points.resize(static_cast<Eigen::Index>(samples.size()), 3);
-  cloud.normals.resize(static_cast<Eigen::Index>(samples.size()), 3);
-  for (size_t i = 0; i < samples.size(); ++i) {
-    cloud.points.row(static_cast<Eigen::Index>(i)) = samples[i].p;
-    cloud.normals.row(static_cast<Eigen::Index>(i)) = samples[i].n;
-  }
-  return cloud;
 }
 
 enum Chart { kA = 0, kB = 1, kC = 2, kD = 3 };

@@ -11,25 +11,13 @@
 #include <vector>
 
 #include "auvnet/geometry/error.h"
+#include "test_meshes.h"
 
 namespace auvnet::geometry {
 namespace {
 
-struct Sample {
-  Eigen::RowVector3f p;
-  Eigen::RowVector3f n;
-};
-
-PointCloud cloud_of(const std::vector<Sample>& samples) {
-  PointCloud cloud;
-  cloud.points.resize(static_cast<Eigen::Index>(samples.size()), 3);
-  cloud.normals.resize(static_cast<Eigen::Index>(samples.size()), 3);
-  for (size_t i = 0; i < samples.size(); ++i) {
-    cloud.points.row(static_cast<Eigen::Index>(i)) = samples[i].p;
-    cloud.normals.row(static_cast<Eigen::Index>(i)) = samples[i].n;
-  }
-  return cloud;
-}
+using test::cloud_of;
+using test::Sample;
 
 PriorTargets compute(const std::string& prior, const std::vector<Sample>& samples) {
   return find_prior(prior).compute(cloud_of(samples), "test-shape");

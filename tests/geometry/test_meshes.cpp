@@ -4,6 +4,7 @@
 
 #include <atomic>
 #include <fstream>
+#include <iterator>
 #include <opencv2/core.hpp>
 
 namespace auvnet::test {
@@ -77,6 +78,18 @@ Mesh box(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
   return untextured(V, F);
 }
 
+geometry::PointCloud cloud_of(const std::vector<Sample>& samples) {
+  geometry::PointCloud cloud;
+  const auto n = static_cast<Eigen::Index>(samples.size());
+  cloud.points.resize(n, 3);
+  cloud.normals.resize(n, 3);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    cloud.points.row(i) = samples[static_cast<size_t>(i)].p;
+    cloud.normals.row(i) = samples[static_cast<size_t>(i)].n;
+  }
+  return cloud;
+}
+
 ScratchDir::ScratchDir() {
   static std::atomic<int> counter{0};
   path_ = std::filesystem::temp_directory_path() /
@@ -93,6 +106,11 @@ ScratchDir::~ScratchDir() {
 void write_file(const std::filesystem::path& path, const std::string& text) {
   std::filesystem::create_directories(path.parent_path());
   std::ofstream(path, std::ios::binary) << text;
+}
+
+std::string read_file(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
 }
 
 void write_plain_obj(const std::filesystem::path& path, const Mesh& mesh) {

@@ -2,8 +2,10 @@
 // Synthetic shapes with known answers, and a scratch folder, for the geometry tests.
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "auvnet/geometry/mesh.h"
+#include "auvnet/geometry/point_cloud.h"
 
 namespace auvnet::test {
 
@@ -18,6 +20,15 @@ Eigen::Vector4f checker_color(int parity);  // RGBA in [0, 1], exactly represent
 
 // An axis-aligned box [lo, hi] with outward-facing triangles (12 faces), no UVs or normals.
 geometry::Mesh box(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi);
+
+// A point with its normal, for hand-made point sets.
+struct Sample {
+  Eigen::RowVector3f p;
+  Eigen::RowVector3f n;
+};
+
+// The points and normals of `samples` as a cloud (no colours).
+geometry::PointCloud cloud_of(const std::vector<Sample>& samples);
 
 // A fresh folder under the system temp folder, removed with everything in it at destruction.
 class ScratchDir {
@@ -35,6 +46,9 @@ class ScratchDir {
 
 // Writes text to a file (creating folders).
 void write_file(const std::filesystem::path& path, const std::string& text);
+
+// The bytes of a file ("" when it cannot be read).
+std::string read_file(const std::filesystem::path& path);
 
 // Writes a mesh's positions and faces as a minimal OBJ (no materials).
 void write_plain_obj(const std::filesystem::path& path, const geometry::Mesh& mesh);
