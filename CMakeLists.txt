@@ -14,6 +14,9 @@ include(CMakePackageConfigHelpers)
 
 option(AUVNET_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(AUVNET_BUILD_APPS "Build the command-line tools" ON)
+# Only the learner, its tests and its step benchmark, needing nothing but LibTorch (and GoogleTest
+# for the tests): for machines with a CUDA LibTorch and none of the Debian packages.
+option(AUVNET_LEARN_ONLY "Build only lib/learn (LibTorch alone)" OFF)
 
 # Installed libraries find their siblings; installed apps find the libraries.
 set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
@@ -22,8 +25,11 @@ set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 set(AUVNET_SOURCE_CONFIG_DIR "${PROJECT_SOURCE_DIR}/data/configs")
 set(AUVNET_INSTALL_CONFIG_DIR "${CMAKE_INSTALL_FULL_DATADIR}/auvnet/configs")
 
+# Found here, not in lib/learn: Torch's imported targets are visible only below where it is found.
+find_package(Torch REQUIRED)
+
 add_subdirectory(lib)
-if(AUVNET_BUILD_APPS)
+if(AUVNET_BUILD_APPS AND NOT AUVNET_LEARN_ONLY)
   add_subdirectory(apps)
 endif()
 if(AUVNET_BUILD_TESTS)
@@ -40,3 +46,4 @@ write_basic_package_version_file(${PROJECT_BINARY_DIR}/auvnetConfigVersion.cmake
   COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/auvnetConfig.cmake ${PROJECT_BINARY_DIR}/auvnetConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/auvnet)
+add_subdirectory(bench)  # benchmarks (option AUVNET_BUILD_BENCH, default ON, in bench/CMakeLists.txt)

@@ -1,1 +1,5 @@
-add_subdirectory(geometry)
+add_subdirectory(common)
+if(NOT AUVNET_LEARN_ONLY)
+  add_subdirectory(geometry)
+endif()
+add_subdirectory(learn)

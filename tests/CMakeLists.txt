@@ -4,6 +4,22 @@ find_program(AUVNET_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
 find_program(AUVNET_PYTHON python3)
 include(GoogleTest)
 
+add_executable(learn_tests
+  learn/batch_test.cpp
+  learn/losses_test.cpp
+  learn/model_test.cpp
+  learn/schedule_test.cpp
+  learn/synthetic_shapes.cpp
+  learn/trainer_test.cpp
+)
+target_include_directories(learn_tests PRIVATE learn)
+target_link_libraries(learn_tests PRIVATE auvnet::learn GTest::gtest GTest::gtest_main)
+gtest_discover_tests(learn_tests DISCOVERY_TIMEOUT 120)
+
+if(AUVNET_LEARN_ONLY)
+  return()
+endif()
+
 # Real data shared beside the project (../shared/data); tests that need it skip when it is absent.
 set(AUVNET_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data")
 

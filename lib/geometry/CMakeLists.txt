@@ -1,6 +1,7 @@
 # auvnet::geometry — meshes, sampling, voxels, neighbours, priors, the dataset store. No Torch.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs photo)
+find_package(CGAL CONFIG REQUIRED)  # alpha wrap, edge collapse, AABB trees, Hausdorff: private
 find_package(assimp CONFIG REQUIRED)
 find_package(nanoflann CONFIG REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS C)
@@ -9,7 +10,10 @@ find_package(nlohmann_json CONFIG REQUIRED)
 find_package(Threads REQUIRED)
 
 add_library(auvnet_geometry SHARED
+  src/atlas.cpp
   src/atomic_file.cpp
+  src/bake.cpp
+  src/cgal_mesh.cpp
   src/dataset.cpp
   src/dataset_preset.cpp
   src/frame.cpp
@@ -23,8 +27,15 @@ add_library(auvnet_geometry SHARED
   src/prior_chairs.cpp
   src/sample.cpp
   src/shape_sources.cpp
+  src/simplify.cpp
+  src/simplify_and_bake.cpp
+  src/surface_distance.cpp
+  src/surface_point.cpp
   src/texture_lookup.cpp
+  src/topology.cpp
+  src/triangle_tree.cpp
   src/voxelize.cpp
+  src/wrap.cpp
 )
 add_library(auvnet::geometry ALIAS auvnet_geometry)
 set_target_properties(auvnet_geometry PROPERTIES OUTPUT_NAME auvnet_geometry EXPORT_NAME geometry
@@ -39,7 +50,7 @@ target_compile_definitions(auvnet_geometry PRIVATE
 # Public: the types in the headers. Private: everything only the implementation sees.
 target_link_libraries(auvnet_geometry
   PUBLIC Eigen3::Eigen opencv_core
-  PRIVATE opencv_imgproc opencv_imgcodecs assimp::assimp nanoflann::nanoflann HDF5::HDF5
+  PRIVATE auvnet::common CGAL::CGAL opencv_imgproc opencv_imgcodecs opencv_photo assimp::assimp nanoflann::nanoflann HDF5::HDF5
           tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json Threads::Threads)
 
 install(TARGETS auvnet_geometry EXPORT auvnetTargets

@@ -4,7 +4,7 @@
 #include <utility>
 #include <vector>
 
-#include "random.h"
+#include "auvnet/common/random.h"
 
 namespace auvnet::geometry {
 

@@ -10,7 +10,7 @@
 #include "auvnet/geometry/prior.h"
 #include "auvnet/geometry/sample.h"
 #include "auvnet/geometry/voxelize.h"
-#include "random.h"
+#include "auvnet/common/random.h"
 
 namespace auvnet::geometry {
 

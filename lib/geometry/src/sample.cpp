@@ -5,32 +5,10 @@
 #include <cmath>
 
 #include "auvnet/geometry/error.h"
-#include "auvnet/geometry/texture_lookup.h"
-#include "random.h"
+#include "auvnet/geometry/surface_point.h"
+#include "auvnet/common/random.h"
 
 namespace auvnet::geometry {
-
-namespace {
-
-Eigen::Vector4f surface_color(const Mesh& mesh, Eigen::Index face, const Eigen::Vector3d& bary) {
-  const Material& material = mesh.materials[static_cast<size_t>(mesh.FM[face])];
-  if (material.texture.empty() || !mesh.has_uvs()) return material.diffuse;
-  Eigen::Vector2d uv = Eigen::Vector2d::Zero();
-  for (int k = 0; k < 3; ++k) uv += bary[k] * mesh.UV.row(mesh.FUV(face, k)).transpose();
-  return lookup_bilinear(material.texture, uv.x(), uv.y()).cwiseProduct(material.diffuse);
-}
-
-Eigen::Vector3d surface_normal(const Mesh& mesh, Eigen::Index face, const Eigen::Vector3d& bary,
-                               const Eigen::Vector3d& face_normal) {
-  if (!mesh.has_normals()) return face_normal;
-  Eigen::Vector3d n = Eigen::Vector3d::Zero();
-  for (int k = 0; k < 3; ++k) n += bary[k] * mesh.N.row(mesh.FN(face, k)).transpose();
-  const double length = n.norm();
-  if (!(length > 1e-12)) return face_normal;
-  return n / length;
-}
-
-}  // namespace
 
 PointCloud sample_surface(const Mesh& mesh, int count, std::uint64_t seed) {
   const Eigen::VectorXd areas = face_areas(mesh);

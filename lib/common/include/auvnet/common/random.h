@@ -5,7 +5,7 @@
 #include <random>
 #include <string>
 
-namespace auvnet::geometry {
+namespace auvnet {
 
 class Random {
  public:
@@ -33,4 +33,4 @@ inline std::uint64_t derive_seed(std::uint64_t seed, const std::string& name) {
   return seed ^ (hash + 0x9e3779b97f4a7c15ull + (seed << 6) + (seed >> 2));
 }
 
-}  // namespace auvnet::geometry
+}  // namespace auvnet

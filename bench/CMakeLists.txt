@@ -1,0 +1,13 @@
+# Benchmarks that print figures for docs/results.md.
+option(AUVNET_BUILD_BENCH "Build the benchmark programs" ON)
+# The geometry layer is absent from a learner-only build (AUVNET_LEARN_ONLY).
+if(NOT AUVNET_BUILD_BENCH OR NOT TARGET auvnet::geometry)
+  return()
+endif()
+find_package(CLI11 CONFIG REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+
+# Simplification and baking over the shared VDrift cars (issue 9), with preview renders.
+add_executable(simplify_cars simplify_cars.cpp preview_render.cpp)
+target_link_libraries(simplify_cars PRIVATE auvnet::geometry opencv_imgproc opencv_imgcodecs CLI11::CLI11)
+target_compile_options(simplify_cars PRIVATE -Wall -Wextra)

@@ -1,0 +1,57 @@
+#include "preview_render.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "auvnet/geometry/surface_point.h"
+
+namespace auvnet::bench {
+
+cv::Mat render_preview(const geometry::Mesh& mesh, const Eigen::Vector3d& eye, const Eigen::Vector3d& up, int width,
+                       int height) {
+  const Eigen::Vector3d lo = mesh.V.colwise().minCoeff(), hi = mesh.V.colwise().maxCoeff();
+  const Eigen::Vector3d centre = 0.5 * (lo + hi);
+  const Eigen::Vector3d back = eye.normalized();  // from the mesh towards the viewer
+  const Eigen::Vector3d right = up.cross(back).normalized();
+  const Eigen::Vector3d top = back.cross(right);
+  const double scale = 0.95 * std::min(width, height) / (hi - lo).norm();
+  auto to_screen = [&](const Eigen::Vector3d& p) {
+    const Eigen::Vector3d d = p - centre;
+    return Eigen::Vector3d(0.5 * width + scale * d.dot(right), 0.5 * height - scale * d.dot(top), d.dot(back));
+  };
+  cv::Mat image(height, width, CV_8UC3, cv::Scalar::all(255));
+  std::vector<double> depth(static_cast<size_t>(width) * height, -INFINITY);
+  for (Eigen::Index f = 0; f < mesh.F.rows(); ++f) {
+    Eigen::Vector3d s[3];
+    for (int k = 0; k < 3; ++k) s[k] = to_screen(mesh.V.row(mesh.F(f, k)));
+    const double det = (s[1].x() - s[0].x()) * (s[2].y() - s[0].y()) - (s[1].y() - s[0].y()) * (s[2].x() - s[0].x());
+    if (std::abs(det) < 1e-12) continue;
+    const double shade = 0.35 + 0.65 * std::abs(geometry::face_normal(mesh, f).dot(back));
+    const int x0 = std::max(0, static_cast<int>(std::floor(std::min({s[0].x(), s[1].x(), s[2].x()}))));
+    const int x1 = std::min(width - 1, static_cast<int>(std::ceil(std::max({s[0].x(), s[1].x(), s[2].x()}))));
+    const int y0 = std::max(0, static_cast<int>(std::floor(std::min({s[0].y(), s[1].y(), s[2].y()}))));
+    const int y1 = std::min(height - 1, static_cast<int>(std::ceil(std::max({s[0].y(), s[1].y(), s[2].y()}))));
+    for (int y = y0; y <= y1; ++y) {
+      for (int x = x0; x <= x1; ++x) {
+        const double px = x + 0.5 - s[0].x(), py = y + 0.5 - s[0].y();
+        const double b1 = (px * (s[2].y() - s[0].y()) - py * (s[2].x() - s[0].x())) / det;
+        const double b2 = ((s[1].x() - s[0].x()) * py - (s[1].y() - s[0].y()) * px) / det;
+        const Eigen::Vector3d bary(1.0 - b1 - b2, b1, b2);
+        if (bary.minCoeff() < 0.0) continue;
+        const double z = bary[0] * s[0].z() + bary[1] * s[1].z() + bary[2] * s[2].z();
+        double& nearest = depth[static_cast<size_t>(y) * width + x];
+        if (z <= nearest) continue;
+        nearest = z;
+        const Eigen::Vector4f c = geometry::surface_color(mesh, f, bary);
+        // Translucent texels over the white background, so glass reads as glass.
+        auto channel = [&](int i) { return cv::saturate_cast<uchar>(255.0 * (shade * c[i] * c[3] + (1.0 - c[3]))); };
+        image.at<cv::Vec3b>(y, x) = cv::Vec3b(channel(2), channel(1), channel(0));
+      }
+    }
+  }
+  return image;
+}
+
+}  // namespace auvnet::bench

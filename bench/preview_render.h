@@ -1,0 +1,16 @@
+#pragma once
+// A tiny CPU rasteriser for looking at results: orthographic views of a textured mesh with a
+// z-buffer and headlight shading. For eyes, not for measurements.
+#include <Eigen/Core>
+#include <opencv2/core.hpp>
+
+#include "auvnet/geometry/mesh.h"
+
+namespace auvnet::bench {
+
+// A width x height CV_8UC3 BGR image (ready for cv::imwrite) of the mesh seen from direction
+// `eye` (towards the mesh's bounding-box centre), `up` pointing up in the image; white background.
+cv::Mat render_preview(const geometry::Mesh& mesh, const Eigen::Vector3d& eye, const Eigen::Vector3d& up, int width,
+                       int height);
+
+}  // namespace auvnet::bench

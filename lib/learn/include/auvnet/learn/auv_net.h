@@ -1,0 +1,45 @@
+#pragma once
+// AUV-Net (Fig. 4): encoder, shared UV mapper, masker and K basis generators.
+#include <torch/torch.h>
+#include <vector>
+
+#include "auvnet/learn/basis_generator.h"
+#include "auvnet/learn/encoder.h"
+#include "auvnet/learn/masker.h"
+#include "auvnet/learn/model_options.h"
+#include "auvnet/learn/uv_mapper.h"
+
+namespace auvnet::learn {
+
+struct ShapeCode {
+  torch::Tensor z;             // [shape_code]
+  torch::Tensor coefficients;  // [coefficient_count]
+};
+
+struct AuvNetOutput {
+  torch::Tensor uv;                     // [P, 2]
+  torch::Tensor masks;                  // [P, charts]
+  std::vector<torch::Tensor> channels;  // per chart [P, 9]: RGB, (normal+1)/2, xyz+0.5
+};
+
+struct AuvNetImpl : torch::nn::Module {
+  explicit AuvNetImpl(const ModelOptions& options);
+
+  // voxels [5, R, R, R] of one shape -> its code and coefficients.
+  ShapeCode encode(const torch::Tensor& voxels);
+
+  // The coefficients of generator k, [bases_k * 9].
+  torch::Tensor generator_coefficients(const ShapeCode& code, int k) const;
+
+  // points [P, 3], normals [P, 3] of the shape coded by `code` -> uv, masks, every chart's output.
+  AuvNetOutput forward(const ShapeCode& code, const torch::Tensor& points, const torch::Tensor& normals);
+
+  ModelOptions options;
+  Encoder encoder{nullptr};
+  UvMapper uv_mapper{nullptr};
+  Masker masker{nullptr};
+  std::vector<BasisGenerator> generators;
+};
+TORCH_MODULE(AuvNet);
+
+}  // namespace auvnet::learn

@@ -1,0 +1,27 @@
+#pragma once
+// Basis generator (Fig. 4, right): uv -> basis values, an MLP so that gradients reach both the
+// basis and the query coordinates everywhere (the paper's argument against a grid or a CNN).
+#include <torch/torch.h>
+
+#include "auvnet/learn/model_options.h"
+
+namespace auvnet::learn {
+
+struct BasisGeneratorImpl : torch::nn::Module {
+  // uv(2) -> G -> G -> G -> G -> G -> G -> bases, LeakyReLU between, uv joined to the inputs of
+  // layers 2 to 4 (the reference's skip connections).
+  explicit BasisGeneratorImpl(const GeneratorOptions& options);
+
+  // uv [P, 2] -> basis values [P, bases]
+  torch::Tensor forward(const torch::Tensor& uv);
+
+  // The generator's output for one shape: sigmoid(basis [P, bases] x coefficients [bases, 9]),
+  // channels RGB, (normal + 1) / 2, xyz + 0.5.  coefficients: [bases * 9], row-major [bases, 9].
+  torch::Tensor render(const torch::Tensor& uv, const torch::Tensor& coefficients);
+
+  int bases;
+  torch::nn::ModuleList layers;
+};
+TORCH_MODULE(BasisGenerator);
+
+}  // namespace auvnet::learn

@@ -1,0 +1,21 @@
+#include "auvnet/learn/mlp.h"
+
+namespace auvnet::learn {
+
+torch::Tensor leaky(const torch::Tensor& x) { return torch::leaky_relu(x, 0.02); }
+
+ConditionedMlpImpl::ConditionedMlpImpl(int point_features, int code_features, int hidden, int layers, int out_features) {
+  point_in = register_module("point_in", torch::nn::Linear(point_features, hidden));
+  code_in = register_module("code_in", torch::nn::Linear(torch::nn::LinearOptions(code_features, hidden).bias(false)));
+  for (int l = 1; l < layers; ++l) hidden_layers->push_back(torch::nn::Linear(hidden, hidden));
+  register_module("hidden", hidden_layers);
+  out = register_module("out", torch::nn::Linear(hidden, out_features));
+}
+
+torch::Tensor ConditionedMlpImpl::forward(const torch::Tensor& points, const torch::Tensor& code) {
+  torch::Tensor x = leaky(point_in->forward(points) + code_in->forward(code.reshape({1, -1})));
+  for (const auto& layer : *hidden_layers) x = leaky(layer->as<torch::nn::Linear>()->forward(x));
+  return out->forward(x);
+}
+
+}  // namespace auvnet::learn

@@ -1,0 +1,161 @@
+#include "auvnet/learn/trainer.h"
+
+#include <chrono>
+#include <numeric>
+
+#include "auvnet/common/random.h"
+#include "auvnet/learn/error.h"
+
+namespace fs = std::filesystem;
+
+namespace auvnet::learn {
+
+namespace {
+
+std::string joined_names(const std::vector<TrainingShape>& shapes) {
+  std::string names;
+  for (const TrainingShape& s : shapes) names += s.name + "\n";
+  return names;
+}
+
+std::uint64_t step_seed(std::uint64_t seed, int epoch, int step) {
+  return derive_seed(seed, "step " + std::to_string(epoch) + "/" + std::to_string(step));
+}
+
+}  // namespace
+
+Trainer::Trainer(const ModelOptions& model, const TrainingOptions& options, Schedule schedule,
+                 std::vector<TrainingShape> shapes, torch::Device device)
+    : options_(options), schedule_(std::move(schedule)), device_(device) {
+  schedule_.validate();
+  if (shapes.empty()) throw LearnError("no shapes to train on");
+  for (const TrainingShape& s : shapes) shapes_.push_back(s.to(device));
+  torch::manual_seed(options.seed);
+  model_ = AuvNet(model);
+  model_->to(device);
+  optimizer_ = std::make_unique<torch::optim::Adam>(model_->parameters(), torch::optim::AdamOptions(options.learning_rate));
+}
+
+LossTerms Trainer::step(const TrainingShape& shape, const LossWeights& weights, std::uint64_t seed) {
+  const Batch batch = sample_batch(shape, options_.batch, seed);
+  const BatchTargets truth = BatchTargets::gather(shape, batch);
+  optimizer_->zero_grad();
+  const ShapeCode code = model_->encode(shape.voxels);
+  const AuvNetOutput out = model_->forward(code, truth.points, truth.normals);
+  LossTerms terms = compute_losses(out, truth, batch, weights.prior > 0);
+  terms.total(weights).backward();
+  optimizer_->step();
+  return terms;
+}
+
+std::vector<size_t> Trainer::shape_order(int epoch) const {
+  std::vector<size_t> order(shapes_.size());
+  std::iota(order.begin(), order.end(), size_t{0});
+  Random random(derive_seed(options_.seed, "order " + std::to_string(epoch)));
+  for (size_t i = order.size(); i > 1; --i) std::swap(order[i - 1], order[random.below(i)]);
+  return order;
+}
+
+EpochReport Trainer::finish_epoch() {
+  const auto steps = static_cast<double>(shapes_.size());
+  const auto s = sums_.accessor<double, 1>();
+  EpochReport report;
+  report.epoch = epoch_;
+  report.stage = schedule_.stage_of(epoch_);
+  report.weights = schedule_.weights_at(epoch_);
+  report.color = s[0] / steps, report.normal = s[1] / steps, report.xyz = s[2] / steps;
+  report.smooth = s[3] / steps, report.prior = s[4] / steps, report.total = s[5] / steps;
+  report.seconds = s[6];
+  sums_.zero_();
+  ++epoch_;
+  step_ = 0;
+  return report;
+}
+
+bool Trainer::train(const TrainCallbacks& callbacks) {
+  const int steps = static_cast<int>(shapes_.size());
+  while (!finished()) {
+    const LossWeights weights = schedule_.weights_at(epoch_);
+    const std::vector<size_t> order = shape_order(epoch_);
+    while (step_ < steps) {
+      if (callbacks.should_stop && callbacks.should_stop()) return false;
+      const auto start = std::chrono::steady_clock::now();
+      const LossTerms t = step(shapes_[order[static_cast<size_t>(step_)]], weights, step_seed(options_.seed, epoch_, step_));
+      const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      const torch::Tensor values = torch::stack({t.color, t.normal, t.xyz, t.smooth, t.prior, t.total(weights)});
+      sums_.slice(0, 0, 6) += values.detach().to(torch::kCPU, torch::kFloat64);
+      sums_[6] += seconds;
+      ++step_;
+      if (callbacks.on_step) callbacks.on_step(step_, steps);
+    }
+    const EpochReport report = finish_epoch();
+    if (callbacks.on_epoch) callbacks.on_epoch(report);
+  }
+  return true;
+}
+
+void Trainer::save(const fs::path& file, const std::map<std::string, std::string>& metadata) const {
+  torch::serialize::OutputArchive archive, model_archive, optimizer_archive, metadata_archive;
+  model_->save(model_archive);
+  optimizer_->save(optimizer_archive);
+  for (const auto& [key, value] : metadata) metadata_archive.write(key, c10::IValue(value));
+  archive.write("model", model_archive);
+  archive.write("optimizer", optimizer_archive);
+  archive.write("metadata", metadata_archive);
+  archive.write("epoch", c10::IValue(static_cast<int64_t>(epoch_)));
+  archive.write("step", c10::IValue(static_cast<int64_t>(step_)));
+  archive.write("sums", sums_);
+  archive.write("shapes", c10::IValue(joined_names(shapes_)));
+  archive.write("seed", c10::IValue(static_cast<int64_t>(options_.seed)));
+  // Beside the target, then renamed: a crash mid-write never leaves a broken checkpoint behind.
+  const fs::path temporary = file.parent_path() / ("." + file.filename().string() + ".tmp");
+  try {
+    archive.save_to(temporary.string());
+    fs::rename(temporary, file);
+  } catch (const std::exception& e) {
+    std::error_code ignored;
+    fs::remove(temporary, ignored);
+    throw LearnError(file.string() + ": cannot write the checkpoint (" + e.what() + ")");
+  }
+}
+
+std::map<std::string, std::string> Trainer::load(const fs::path& file) {
+  if (!fs::is_regular_file(file)) throw LearnError(file.string() + ": no checkpoint");
+  torch::serialize::InputArchive archive, model_archive, optimizer_archive, metadata_archive;
+  c10::IValue epoch, step, shapes, seed;
+  try {
+    archive.load_from(file.string(), device_);
+    archive.read("shapes", shapes);
+    archive.read("seed", seed);
+    archive.read("epoch", epoch);
+    archive.read("step", step);
+    archive.read("model", model_archive);
+    archive.read("optimizer", optimizer_archive);
+    archive.read("metadata", metadata_archive);
+  } catch (const c10::Error& e) {
+    throw LearnError(file.string() + ": not a readable checkpoint (" + e.what_without_backtrace() + ")");
+  }
+  if (shapes.toStringRef() != joined_names(shapes_)) {
+    throw LearnError(file.string() + ": the checkpoint was made on other shapes than this dataset's");
+  }
+  if (seed.toInt() != static_cast<int64_t>(options_.seed)) {
+    throw LearnError(file.string() + ": the checkpoint was made with seed " + std::to_string(seed.toInt()) +
+                     ", not " + std::to_string(options_.seed));
+  }
+  model_->load(model_archive);
+  optimizer_->load(optimizer_archive);
+  torch::Tensor sums;
+  archive.read("sums", sums);
+  sums_ = sums.to(torch::kCPU, torch::kFloat64);
+  epoch_ = static_cast<int>(epoch.toInt());
+  step_ = static_cast<int>(step.toInt());
+  std::map<std::string, std::string> metadata;
+  for (const std::string& key : metadata_archive.keys()) {
+    c10::IValue value;
+    metadata_archive.read(key, value);
+    metadata[key] = value.toStringRef();
+  }
+  return metadata;
+}
+
+}  // namespace auvnet::learn
