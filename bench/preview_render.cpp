@@ -16,7 +16,13 @@ cv::Mat render_preview(const geometry::Mesh& mesh, const Eigen::Vector3d& eye, c
   const Eigen::Vector3d back = eye.normalized();  // from the mesh towards the viewer
   const Eigen::Vector3d right = up.cross(back).normalized();
   const Eigen::Vector3d top = back.cross(right);
-  const double scale = 0.95 * std::min(width, height) / (hi - lo).norm();
+  // Fit the mesh's extent in the image plane.
+  Eigen::Vector2d extent = Eigen::Vector2d::Constant(1e-12);
+  for (Eigen::Index i = 0; i < mesh.V.rows(); ++i) {
+    const Eigen::Vector3d d = Eigen::Vector3d(mesh.V.row(i)) - centre;
+    extent = extent.cwiseMax(Eigen::Vector2d(std::abs(d.dot(right)), std::abs(d.dot(top))));
+  }
+  const double scale = 0.48 * std::min(width / extent.x(), height / extent.y());
   auto to_screen = [&](const Eigen::Vector3d& p) {
     const Eigen::Vector3d d = p - centre;
     return Eigen::Vector3d(0.5 * width + scale * d.dot(right), 0.5 * height - scale * d.dot(top), d.dot(back));

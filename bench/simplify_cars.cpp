@@ -61,6 +61,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> only, render;
   geo::SimplifyOptions options;
   int samples = 50000;
+  double match_divisor = 500.0;
   app.add_option("--cars", cars, "Folder of the cars (with index.txt)")->capture_default_str();
   app.add_option("--only", only, "Process only these cars");
   app.add_option("--faces", options.target_faces, "Target face count")->capture_default_str();
@@ -70,6 +71,7 @@ int main(int argc, char** argv) {
   app.add_option("--detail", options.detail_strength, "Detail shading strength (0: colours only)")->capture_default_str();
   app.add_option("--threads", options.threads, "Baking threads (0: all)")->capture_default_str();
   app.add_option("--samples", samples, "Points per Hausdorff and colour measurement")->capture_default_str();
+  app.add_option("--match", match_divisor, "Colour counterparts within diagonal / this")->capture_default_str();
   app.add_option("--render", render, "Cars to render before/after");
   app.add_option("--render-dir", render_dir, "Where the renders go (PNG)");
   CLI11_PARSE(app, argc, argv);
@@ -85,8 +87,8 @@ int main(int argc, char** argv) {
   }
 
   std::printf("| car | faces in | wrap | out | charts | closed | manifold | H(out→in)/d | H(in→out)/d | "
-              "MAE R | G | B | A | MAE | wrap s | simplify s | atlas s | bake s | total s |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+              "MAE R | G | B | A | MAE | matched | MAE all | wrap s | simplify s | atlas s | bake s | total s |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   std::vector<Row> rows;
   int failed = 0;
   for (const std::string& name : names) {
@@ -111,11 +113,12 @@ int main(int argc, char** argv) {
       const double diagonal = geo::bounding_box_diagonal(original.V);
       row.to_original = geo::hausdorff_distance(baked.V, baked.F, original.V, original.F, samples, 1) / diagonal;
       row.from_original = geo::hausdorff_distance(original.V, original.F, baked.V, baked.F, samples, 2) / diagonal;
-      row.color = geo::color_error(original, baked, samples, 3);
-      std::printf("| %s | %d | %d | %d | %d | %s | %s | %.4f | %.4f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f |\n",
+      row.color = geo::color_error(original, baked, samples, 3, diagonal / match_divisor);
+      std::printf("| %s | %d | %d | %d | %d | %s | %s | %.4f | %.4f | %.2f | %.2f | %.2f | %.2f | %.2f | %.1f%% | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f |\n",
                   name.c_str(), row.faces_before, row.wrap_faces, row.faces_after, row.charts, row.closed ? "yes" : "NO",
-                  row.manifold ? "yes" : "NO", row.to_original, row.from_original, row.color.mean_abs[0],
-                  row.color.mean_abs[1], row.color.mean_abs[2], row.color.mean_abs[3], row.color.mean(),
+                  row.manifold ? "yes" : "NO", row.to_original, row.from_original, row.color.matched[0],
+                  row.color.matched[1], row.color.matched[2], row.color.matched[3], row.color.mean(),
+                  100.0 * row.color.matched_fraction, row.color.all.mean(),
                   row.times.wrap, row.times.simplify, row.times.atlas, row.times.bake, row.seconds);
       std::fflush(stdout);
       if (!render_dir.empty() && std::find(render.begin(), render.end(), name) != render.end()) {
@@ -140,7 +143,8 @@ int main(int argc, char** argv) {
   for (const Row& row : rows) {
     mean.faces_before += row.faces_before, mean.wrap_faces += row.wrap_faces, mean.faces_after += row.faces_after;
     mean.to_original += row.to_original, mean.from_original += row.from_original;
-    mean.color.mean_abs += row.color.mean_abs;
+    mean.color.matched += row.color.matched, mean.color.all += row.color.all;
+    mean.color.matched_fraction += row.color.matched_fraction;
     mean.times.wrap += row.times.wrap, mean.times.simplify += row.times.simplify;
     mean.times.atlas += row.times.atlas, mean.times.bake += row.times.bake, mean.seconds += row.seconds;
     closed += row.closed, manifold += row.manifold;
@@ -150,10 +154,11 @@ int main(int argc, char** argv) {
     if (row.seconds > slowest->seconds) slowest = &row;
   }
   const double n = static_cast<double>(rows.size());
-  std::printf("| **mean** | %.0f | %.0f | %.0f | | %d/%zu | %d/%zu | %.4f | %.4f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f |\n",
+  std::printf("| **mean** | %.0f | %.0f | %.0f | | %d/%zu | %d/%zu | %.4f | %.4f | %.2f | %.2f | %.2f | %.2f | %.2f | %.1f%% | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f |\n",
               mean.faces_before / n, mean.wrap_faces / n, mean.faces_after / n, closed, rows.size(), manifold, rows.size(),
-              mean.to_original / n, mean.from_original / n, mean.color.mean_abs[0] / n, mean.color.mean_abs[1] / n,
-              mean.color.mean_abs[2] / n, mean.color.mean_abs[3] / n, mean.color.mean() / n, mean.times.wrap / n,
+              mean.to_original / n, mean.from_original / n, mean.color.matched[0] / n, mean.color.matched[1] / n,
+              mean.color.matched[2] / n, mean.color.matched[3] / n, mean.color.mean() / n,
+              100.0 * mean.color.matched_fraction / n, mean.color.all.mean() / n, mean.times.wrap / n,
               mean.times.simplify / n, mean.times.atlas / n, mean.times.bake / n, mean.seconds / n);
   std::printf("\n%zu cars, %d failed; %d within %d faces; worst Hausdorff/d %s %.4f; worst colour MAE %s %.2f; "
               "slowest %s %.2f s\n",

@@ -32,6 +32,7 @@ add_executable(geometry_tests
   geometry/prior_chairs_test.cpp
   geometry/prior_test.cpp
   geometry/sample_test.cpp
+  geometry/simplify_test.cpp
   geometry/test_meshes.cpp
   geometry/texture_lookup_test.cpp
   geometry/voxelize_test.cpp
@@ -59,3 +60,15 @@ add_test(NAME installed_package_links_into_a_consumer
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer -DDATA_DIR=${AUVNET_SHARED_DATA_DIR}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
+
+# The learner's files (presets, datasets, run folders): needs the geometry layer too.
+add_executable(learn_io_tests
+  learn/fit_test.cpp
+  learn/preset_file_test.cpp
+  geometry/test_meshes.cpp
+)
+target_include_directories(learn_io_tests PRIVATE geometry)
+target_compile_definitions(learn_io_tests PRIVATE
+  AUVNET_SHARED_DATA_DIR="${AUVNET_SHARED_DATA_DIR}" AUVNET_SOURCE_CONFIG_DIR="${AUVNET_SOURCE_CONFIG_DIR}")
+target_link_libraries(learn_io_tests PRIVATE auvnet::learn_io auvnet::geometry opencv_core GTest::gtest GTest::gtest_main)
+gtest_discover_tests(learn_io_tests DISCOVERY_TIMEOUT 120)

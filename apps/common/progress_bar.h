@@ -11,7 +11,9 @@ namespace auvnet::apps {
 
 class ProgressBar {
  public:
-  explicit ProgressBar(size_t total) : total_(total), interactive_(::isatty(STDERR_FILENO) != 0) {}
+  // `done` of `total` items are finished already (a resumed job); the ETA counts only new ones.
+  explicit ProgressBar(size_t total, size_t done = 0)
+      : total_(total), done_(done), first_(done), interactive_(::isatty(STDERR_FILENO) != 0) {}
 
   // Prints a line above the bar (the bar is redrawn below it).
   void print(const std::string& line) {
@@ -42,14 +44,16 @@ class ProgressBar {
     const int filled = static_cast<int>(fraction * kWidth);
     std::string bar(static_cast<size_t>(filled), '=');
     bar.resize(kWidth, ' ');
-    const double eta = done_ == 0 ? 0.0 : elapsed / static_cast<double>(done_) * static_cast<double>(total_ - done_);
+    const size_t new_done = done_ - first_;
+    const double eta = new_done == 0 ? 0.0 : elapsed / static_cast<double>(new_done) * static_cast<double>(total_ - done_);
     std::fprintf(stderr, "\r\033[2K[%s] %zu/%zu  %.0fs elapsed, ETA %.0fs  %s", bar.c_str(), done_, total_,
                  elapsed, eta, label_.c_str());
     std::fflush(stderr);
   }
 
   size_t total_;
-  size_t done_ = 0;
+  size_t done_;
+  size_t first_;
   bool interactive_;
   std::string label_;
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();

@@ -42,8 +42,8 @@ geo::PreprocessSettings resolve_settings(const Arguments& args) {
 std::string stage_line(const std::string& name, const geo::StageTimes& t) {
   char line[256];
   std::snprintf(line, sizeof line,
-                "%-12s load %6.3f  sample %6.3f  voxelise %6.3f  neighbours %6.3f  prior %6.3f  write %6.3f  total %6.3f s",
-                name.c_str(), t.load, t.sample, t.voxelise, t.neighbours, t.prior, t.write, t.total());
+                "%-12s load %6.3f  simplify %6.3f  sample %6.3f  voxelise %6.3f  neighbours %6.3f  prior %6.3f  write %6.3f  total %6.3f s",
+                name.c_str(), t.load, t.simplify, t.sample, t.voxelise, t.neighbours, t.prior, t.write, t.total());
   return line;
 }
 
@@ -100,12 +100,15 @@ int main(int argc, char** argv) {
   app.add_option("--voxels", args.settings.voxel_resolution, "Voxel grid resolution")->capture_default_str();
   app.add_option("--radius", args.settings.neighbour_radius, "Neighbour radius (smoothness sigma)")->capture_default_str();
   app.add_option("--neighbours", args.settings.neighbours_per_point, "Neighbours stored per point")->capture_default_str();
+  app.add_option("--simplify", args.settings.simplify_faces,
+                 "Wrap, simplify to this many faces and bake the lost detail into the texture (0: off)")->capture_default_str();
   app.add_option("--seed", args.settings.seed, "Seed of every random choice")->capture_default_str();
   app.add_option("--jobs", args.jobs, "Shapes processed in parallel")->capture_default_str();
   app.add_option("--shard", args.shard, "Process shard i of n (i/n) of the sorted collection")->capture_default_str();
   CLI11_PARSE(app, argc, argv);
 
   spdlog::set_pattern("%^%l%$: %v");
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);  // progress lines appear at once in logs too
   try {
     return run(args);
   } catch (const std::exception& e) {

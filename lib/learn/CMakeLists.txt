@@ -26,3 +26,29 @@ target_link_libraries(auvnet_learn PUBLIC torch auvnet::common)
 install(TARGETS auvnet_learn EXPORT auvnetTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+
+# auvnet::learn_io — the learner's files: presets, datasets (through the geometry layer), run
+# folders and preview images. Not built with AUVNET_LEARN_ONLY.
+if(NOT AUVNET_LEARN_ONLY)
+  find_package(tomlplusplus CONFIG REQUIRED)
+  find_package(nlohmann_json CONFIG REQUIRED)
+  find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+  add_library(auvnet_learn_io SHARED
+    io/src/fit.cpp
+    io/src/preset_file.cpp
+    io/src/preview.cpp
+    io/src/training_set_file.cpp
+  )
+  add_library(auvnet::learn_io ALIAS auvnet_learn_io)
+  set_target_properties(auvnet_learn_io PROPERTIES EXPORT_NAME learn_io
+    VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+  target_include_directories(auvnet_learn_io PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/io/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_compile_options(auvnet_learn_io PRIVATE -Wall -Wextra)
+  target_link_libraries(auvnet_learn_io PUBLIC auvnet::learn
+    PRIVATE auvnet::geometry tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json opencv_imgproc opencv_imgcodecs)
+  install(TARGETS auvnet_learn_io EXPORT auvnetTargets
+    LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  install(DIRECTORY io/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+endif()

@@ -78,6 +78,18 @@ Mesh box(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
   return untextured(V, F);
 }
 
+Mesh cube_with_textured_top(int texels_per_cell) {
+  Mesh cube = box(Eigen::Vector3d::Zero(), Eigen::Vector3d::Ones());
+  cube.materials[0].diffuse = Eigen::Vector4f(128, 128, 128, 255) / 255.0f;  // exact in 8 bits
+  Material top;
+  top.texture = checker_quad(2, texels_per_cell).materials[0].texture;
+  cube.materials.push_back(top);
+  cube.UV = cube.V.leftCols(2);  // used by the top face only
+  cube.FUV = cube.F;
+  cube.FM.segment(2, 2).setOnes();  // faces 2 and 3 are z = hi
+  return cube;
+}
+
 geometry::PointCloud cloud_of(const std::vector<Sample>& samples) {
   geometry::PointCloud cloud;
   const auto n = static_cast<Eigen::Index>(samples.size());

@@ -21,6 +21,10 @@ Eigen::Vector4f checker_color(int parity);  // RGBA in [0, 1], exactly represent
 // An axis-aligned box [lo, hi] with outward-facing triangles (12 faces), no UVs or normals.
 geometry::Mesh box(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi);
 
+// The unit cube box(0, 1) whose top face (z = 1) carries checker_quad(2, texels_per_cell)'s
+// texture with UV = (x, y) (material 1); the other faces are untextured grey (material 0).
+geometry::Mesh cube_with_textured_top(int texels_per_cell);
+
 // A point with its normal, for hand-made point sets.
 struct Sample {
   Eigen::RowVector3f p;

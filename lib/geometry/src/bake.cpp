@@ -86,6 +86,36 @@ void inpaint_rgba(cv::Mat& rgba, const cv::Mat& mask, double radius) {
   cv::merge(channels, 4, rgba);
 }
 
+// Grows the colours of `filled` texels outwards over texels outside every chart, one ring per
+// step (each new texel the mean of its filled 8-neighbours). cv::inpaint would do the same but is
+// far slower on the thin bands around hundreds of charts.
+void grow_gutter(cv::Mat& rgba, cv::Mat filled, const cv::Mat& charts, int steps) {
+  filled = filled.clone();
+  for (int step = 0; step < steps; ++step) {
+    cv::Mat next = filled.clone();
+    for (int row = 0; row < rgba.rows; ++row) {
+      for (int col = 0; col < rgba.cols; ++col) {
+        if (filled.at<uchar>(row, col) || charts.at<uchar>(row, col)) continue;
+        cv::Vec4i sum(0, 0, 0, 0);
+        int count = 0;
+        for (int dr = -1; dr <= 1; ++dr) {
+          for (int dc = -1; dc <= 1; ++dc) {
+            const int r = row + dr, c = col + dc;
+            if (r < 0 || c < 0 || r >= rgba.rows || c >= rgba.cols || !filled.at<uchar>(r, c)) continue;
+            sum += cv::Vec4i(rgba.at<cv::Vec4b>(r, c));
+            ++count;
+          }
+        }
+        if (count == 0) continue;
+        cv::Vec4b& texel = rgba.at<cv::Vec4b>(row, col);
+        for (int k = 0; k < 4; ++k) texel[k] = static_cast<uchar>((sum[k] + count / 2) / count);
+        next.at<uchar>(row, col) = 255;
+      }
+    }
+    filled = next;
+  }
+}
+
 }  // namespace
 
 cv::Mat bake_texture(const Mesh& original, const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
@@ -99,10 +129,15 @@ cv::Mat bake_texture(const Mesh& original, const Eigen::MatrixXd& V, const Eigen
   for (size_t i = 0; i < sources.size(); ++i) {
     if (sources[i].face >= 0) texels.push_back(static_cast<int>(i));
   }
+  // Face normals aim the search; area-weighted vertex normals, interpolated, are how a renderer
+  // shades the new surface, so the detail term compares the original's normals with those.
   std::vector<Eigen::Vector3d> normal(static_cast<size_t>(F.rows()));
+  Eigen::MatrixXd vertex_normal = Eigen::MatrixXd::Zero(V.rows(), 3);
   for (Eigen::Index f = 0; f < F.rows(); ++f) {
     const Eigen::Vector3d a = V.row(F(f, 0)), b = V.row(F(f, 1)), c = V.row(F(f, 2));
-    normal[f] = (b - a).cross(c - a).normalized();
+    const Eigen::Vector3d area_normal = (b - a).cross(c - a);
+    normal[f] = area_normal.normalized();
+    for (int k = 0; k < 3; ++k) vertex_normal.row(F(f, k)) += area_normal.transpose();
   }
 
   cv::Mat texture(size, size, CV_8UC4, cv::Scalar::all(0));
@@ -123,10 +158,13 @@ cv::Mat bake_texture(const Mesh& original, const Eigen::MatrixXd& V, const Eigen
       if (!hit) continue;
       const Eigen::Vector3d bary = barycentric(original, hit->face, hit->point);
       Eigen::Vector4f color = surface_color(original, hit->face, bary);
-      if (options.detail_strength > 0.0 && n.allFinite()) {
+      Eigen::Vector3d n_smooth = Eigen::Vector3d::Zero();
+      for (int k = 0; k < 3; ++k) n_smooth += source.bary[k] * vertex_normal.row(F(source.face, k)).transpose();
+      n_smooth.normalize();
+      if (options.detail_strength > 0.0 && n_smooth.allFinite()) {
         // |cos|: a thin sheet is wrapped from both sides, each side facing one of its normals.
         const Eigen::Vector3d n_original = surface_normal(original, hit->face, bary, face_normal(original, hit->face));
-        const double shade = 1.0 - options.detail_strength * (1.0 - std::abs(n_original.dot(n)));
+        const double shade = 1.0 - options.detail_strength * (1.0 - std::abs(n_original.dot(n_smooth)));
         color.head<3>() *= static_cast<float>(std::clamp(shade, 0.0, 1.0));
       }
       texture.at<cv::Vec4b>(texel / size, texel % size) = to_texel(color);
@@ -147,12 +185,12 @@ cv::Mat bake_texture(const Mesh& original, const Eigen::MatrixXd& V, const Eigen
   }
   for (std::thread& worker : workers) worker.join();
 
-  // Inpaint what the search missed and the gutter band around the charts; further out stays empty.
+  // The gutter first, so that holes at a chart's border are inpainted from colours, not from the
+  // empty background; further out stays empty.
   cv::Mat charts(size, size, CV_8UC1, cv::Scalar::all(0));
   for (const int texel : texels) charts.at<uchar>(texel / size, texel % size) = 255;
-  cv::Mat band;
-  cv::dilate(charts, band, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(2 * options.gutter + 1, 2 * options.gutter + 1)));
-  inpaint_rgba(texture, band & ~found, options.inpaint_radius);
+  grow_gutter(texture, found, charts, options.gutter);
+  inpaint_rgba(texture, charts & ~found, options.inpaint_radius);
   return texture;
 }
 

@@ -1,5 +1,6 @@
 #include "auvnet/geometry/dataset_preset.h"
 
+#include <algorithm>
 #include <cstdlib>
 #include <toml++/toml.h>
 
@@ -18,9 +19,7 @@ std::vector<fs::path> preset_search_path() {
   return folders;
 }
 
-namespace {
-
-fs::path locate(const std::string& name_or_path) {
+fs::path locate_preset(const std::string& name_or_path) {
   if (fs::path(name_or_path).extension() == ".toml") {
     if (!fs::is_regular_file(name_or_path)) throw GeometryError(name_or_path + ": no such preset file");
     return name_or_path;
@@ -33,6 +32,8 @@ fs::path locate(const std::string& name_or_path) {
   }
   throw GeometryError("preset '" + name_or_path + "' not found in:" + searched);
 }
+
+namespace {
 
 std::string text_of(const toml::table& table, const char* key, const fs::path& file, bool required) {
   const toml::node* node = table.get(key);
@@ -55,7 +56,7 @@ Frame frame_of(const std::string& up, const std::string& front, const fs::path& 
 }  // namespace
 
 DatasetPreset load_dataset_preset(const std::string& name_or_path) {
-  const fs::path file = locate(name_or_path);
+  const fs::path file = locate_preset(name_or_path);
   toml::table root;
   try {
     root = toml::parse_file(file.string());
@@ -66,6 +67,13 @@ DatasetPreset load_dataset_preset(const std::string& name_or_path) {
   const toml::table* dataset = root["dataset"].as_table();
   if (dataset == nullptr) throw GeometryError(file.string() + ": no [dataset] table");
 
+  for (const auto& [key, value] : *dataset) {
+    static const char* const known[] = {"up", "front", "source_up", "source_front", "prior"};
+    if (std::find(std::begin(known), std::end(known), key.str()) == std::end(known)) {
+      throw GeometryError(file.string() + ": unknown key '" + std::string(key.str()) +
+                          "' in [dataset] (known: up, front, source_up, source_front, prior)");
+    }
+  }
   DatasetPreset preset;
   preset.name = file.stem().string();
   preset.file = file;

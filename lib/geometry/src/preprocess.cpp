@@ -1,6 +1,5 @@
 #include "auvnet/geometry/preprocess.h"
 
-#include <chrono>
 #include <nlohmann/json.hpp>
 
 #include "auvnet/geometry/dataset.h"
@@ -9,8 +8,10 @@
 #include "auvnet/geometry/neighbours.h"
 #include "auvnet/geometry/prior.h"
 #include "auvnet/geometry/sample.h"
+#include "auvnet/geometry/simplify_and_bake.h"
 #include "auvnet/geometry/voxelize.h"
 #include "auvnet/common/random.h"
+#include "stopwatch.h"
 
 namespace auvnet::geometry {
 
@@ -19,33 +20,16 @@ std::string PreprocessSettings::to_json() const {
   if (voxel_resolution <= 0) throw GeometryError("the voxel resolution must be positive");
   if (!(neighbour_radius > 0.0f)) throw GeometryError("the neighbour radius must be positive");
   if (neighbours_per_point < 0) throw GeometryError("the neighbours per point must not be negative");
+  if (simplify_faces < 0) throw GeometryError("the simplification face count must not be negative");
   const nlohmann::json json = {
       {"source_up", axis_name(source.up)}, {"source_front", axis_name(source.front)},
       {"up", axis_name(target.up)},        {"front", axis_name(target.front)},
       {"points", points},                  {"voxel_resolution", voxel_resolution},
       {"neighbour_radius", neighbour_radius}, {"neighbours_per_point", neighbours_per_point},
       {"seed", seed},                      {"prior", prior},
-      {"texture", texture.string()}};
+      {"texture", texture.string()},        {"simplify_faces", simplify_faces}};
   return json.dump();
 }
-
-namespace {
-
-class Stopwatch {
- public:
-  // Seconds since construction or the previous call.
-  double lap() {
-    const auto now = std::chrono::steady_clock::now();
-    const double seconds = std::chrono::duration<double>(now - last_).count();
-    last_ = now;
-    return seconds;
-  }
-
- private:
-  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
-};
-
-}  // namespace
 
 StageTimes preprocess_shape(const ShapeSource& source, const std::filesystem::path& dataset,
                             const PreprocessSettings& settings,
@@ -61,10 +45,20 @@ StageTimes preprocess_shape(const ShapeSource& source, const std::filesystem::pa
   import.texture_override = settings.texture;
   import.warn = warn;
   Mesh mesh = load_mesh(source.mesh, import);
+  times.load = clock.lap();
+
+  if (settings.simplify_faces > 0) {
+    SimplifyOptions simplify;
+    simplify.target_faces = settings.simplify_faces;
+    simplify.threads = 1;  // the batch runs shapes in parallel already
+    mesh = simplify_and_bake(mesh, simplify, source.mesh.string()).mesh;
+  }
+  times.simplify = clock.lap();
+
   record.material_count = static_cast<int>(mesh.materials.size());
   record.transform = unit_cube_transform(mesh, settings.source, settings.target);
   transform_mesh(mesh, record.transform);
-  times.load = clock.lap();
+  times.load += clock.lap();
 
   const std::uint64_t seed = derive_seed(settings.seed, source.name);
   record.cloud = sample_surface(mesh, settings.points, seed);

@@ -21,16 +21,22 @@ double hausdorff_distance(const Eigen::MatrixXd& A_V, const Eigen::MatrixXi& A_F
           .random_seed(static_cast<unsigned int>(seed)));
 }
 
-ColorError color_error(const Mesh& reference, const Mesh& other, int samples, std::uint64_t seed) {
+ColorError color_error(const Mesh& reference, const Mesh& other, int samples, std::uint64_t seed,
+                       double max_distance) {
   const PointCloud points = sample_surface(reference, samples, seed);
   const TriangleTree tree(other.V, other.F);
   ColorError error;
-  for (Eigen::Index i = 0; i < points.points.rows(); ++i) {
+  int matched = 0;
+  for (Eigen::Index i = 0; i < points.size(); ++i) {
     const TriangleTree::Hit hit = tree.closest(points.points.row(i).cast<double>().transpose());
     const Eigen::Vector4f color = surface_color(other, hit.face, barycentric(other, hit.face, hit.point));
-    error.mean_abs += (color - points.colors.row(i).transpose()).cwiseAbs().cast<double>();
+    const Eigen::Vector4d difference = (color - points.colors.row(i).transpose()).cwiseAbs().cast<double>();
+    error.all += difference;
+    if (hit.distance <= max_distance) error.matched += difference, ++matched;
   }
-  error.mean_abs *= 255.0 / static_cast<double>(std::max<Eigen::Index>(points.points.rows(), 1));
+  error.all *= 255.0 / static_cast<double>(std::max<Eigen::Index>(points.size(), 1));
+  error.matched *= 255.0 / std::max(matched, 1);
+  error.matched_fraction = static_cast<double>(matched) / static_cast<double>(std::max<Eigen::Index>(points.size(), 1));
   return error;
 }
 

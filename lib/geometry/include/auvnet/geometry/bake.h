@@ -12,11 +12,12 @@ namespace auvnet::geometry {
 struct BakeOptions {
   int size = 1024;              // the texture is size x size texels (the atlas's size)
   double reach = 0.0;           // how far from the new surface the original is looked for (> 0)
-  // Detail shading: colour *= 1 - detail_strength (1 - |n_original . n_new|), a light along the
-  // new surface's normal. Where both surfaces agree the colour is exact; creases, panel lines and
-  // bumps the new surface lost come out darker. 0 bakes the plain colour.
+  // Detail shading: RGB *= 1 - detail_strength (1 - |n_original . n_new|), a light along the new
+  // surface's smooth (interpolated area-weighted vertex) normal n_new, with n_original the
+  // original's shading normal (the file's, else the face's). Where both agree the colour is
+  // exact; creases, panel lines and bumps the new surface lost come out darker. 0: plain colour.
   double detail_strength = 1.0;
-  int gutter = 3;               // texels grown outwards around every chart (Telea inpainting)
+  int gutter = 3;               // rings of texels grown outwards around every chart
   double inpaint_radius = 2.0;  // of cv::inpaint (Telea), for texels whose search found nothing
   int threads = 0;              // 0: all hardware threads
 };

@@ -22,8 +22,13 @@ struct DatasetPreset {
 // the installed share/auvnet/configs.
 std::vector<std::filesystem::path> preset_search_path();
 
+// The file of a preset given by name (searched as above) or by path (anything ending in .toml).
+// Throws GeometryError naming the file, or listing the folders searched.
+std::filesystem::path locate_preset(const std::string& name_or_path);
+
 // Loads a preset by name (searched as above) or by path (anything ending in .toml). Throws
-// GeometryError naming the file and the bad key, or listing the folders searched.
+// GeometryError naming the file and the bad key (unknown keys in [dataset] included), or listing
+// the folders searched. Other tables ([model], [training], [[stages]]) are the learner's.
 DatasetPreset load_dataset_preset(const std::string& name_or_path);
 
 }  // namespace auvnet::geometry

@@ -1,5 +1,5 @@
 #pragma once
-// One shape from mesh file to dataset file: load, normalise, sample, voxelise, neighbours, prior,
+// One shape from mesh file to dataset file: load, simplify (optional), normalise, sample, voxelise, neighbours, prior,
 // write. The batch runner (preprocess_batch.h) runs this over a collection.
 #include <cstdint>
 #include <filesystem>
@@ -21,6 +21,7 @@ struct PreprocessSettings {
   std::uint64_t seed = 0;
   std::string prior;             // empty: no prior targets stored
   std::filesystem::path texture; // texture for materials that name none
+  int simplify_faces = 0;        // > 0: wrap, simplify to this many faces and bake (simplify_and_bake.h)
 
   // Everything that changes a shape's file, as JSON; stored in each file so a re-run with other
   // settings redoes the shape instead of keeping a stale one. Throws GeometryError when invalid.
@@ -29,15 +30,15 @@ struct PreprocessSettings {
 
 // Seconds spent in each stage of one shape.
 struct StageTimes {
-  double load = 0, sample = 0, voxelise = 0, neighbours = 0, prior = 0, write = 0;
-  double total() const { return load + sample + voxelise + neighbours + prior + write; }
+  double load = 0, simplify = 0, sample = 0, voxelise = 0, neighbours = 0, prior = 0, write = 0;
+  double total() const { return load + simplify + sample + voxelise + neighbours + prior + write; }
   StageTimes& operator+=(const StageTimes& o) {
-    load += o.load, sample += o.sample, voxelise += o.voxelise;
+    load += o.load, simplify += o.simplify, sample += o.sample, voxelise += o.voxelise;
     neighbours += o.neighbours, prior += o.prior, write += o.write;
     return *this;
   }
   StageTimes operator/(double d) const {
-    return {load / d, sample / d, voxelise / d, neighbours / d, prior / d, write / d};
+    return {load / d, simplify / d, sample / d, voxelise / d, neighbours / d, prior / d, write / d};
   }
 };
 

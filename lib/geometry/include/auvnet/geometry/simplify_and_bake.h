@@ -11,13 +11,13 @@ namespace auvnet::geometry {
 struct SimplifyOptions {
   int target_faces = 20000;        // as the reference's simplified ShapeNet sets
   // Lengths relative to the bounding-box diagonal d, in CGAL's convention: alpha = d / relative_alpha.
-  double relative_alpha = 200.0;   // wrap follows cavities wider than about d / 200 (2.5 cm on a car)
-  double relative_offset = 2000.0; // wrap sits about d / 2000 outside the input
+  double relative_alpha = 150.0;   // wrap follows cavities wider than about d / 150 (3 cm on a car)
+  double relative_offset = 1500.0; // wrap sits about d / 1500 outside the input
   double relative_reach = 50.0;    // the original is searched within d / 50 of the new surface
   int texture_size = 1024;         // atlas texels per side
   int chart_margin = 4;            // free texels around every chart
   int gutter = 3;                  // of them, texels filled outwards from the chart
-  double detail_strength = 1.0;    // see BakeOptions::detail_strength; 0: colours only
+  double detail_strength = 0.5;    // see BakeOptions::detail_strength; 0: colours only
   int threads = 0;                 // baking threads, 0: all
 };
 

@@ -15,11 +15,17 @@ double hausdorff_distance(const Eigen::MatrixXd& A_V, const Eigen::MatrixXi& A_F
                           const Eigen::MatrixXi& B_F, int samples, std::uint64_t seed);
 
 // Colour difference of two textured surfaces at corresponding points: `samples` area-uniform
-// points of `reference`, each against the colour of `other` at its closest point.
+// points of `reference`, each against the colour of `other` at its closest point. Points farther
+// than `max_distance` from `other` have no counterpart there (hidden layers, detail bridged by a
+// wrap): they count in `all` only.
 struct ColorError {
-  Eigen::Vector4d mean_abs = Eigen::Vector4d::Zero();  // per channel R, G, B, A, in 0..255
-  double mean() const { return mean_abs.mean(); }      // over the four channels
+  Eigen::Vector4d matched = Eigen::Vector4d::Zero();  // mean |difference| per channel R, G, B, A
+                                                      // (0..255) over points within max_distance
+  Eigen::Vector4d all = Eigen::Vector4d::Zero();      // the same over every point
+  double matched_fraction = 0.0;
+  double mean() const { return matched.mean(); }      // over the four channels
 };
-ColorError color_error(const Mesh& reference, const Mesh& other, int samples, std::uint64_t seed);
+ColorError color_error(const Mesh& reference, const Mesh& other, int samples, std::uint64_t seed,
+                       double max_distance);
 
 }  // namespace auvnet::geometry

@@ -1,0 +1,99 @@
+// auv-fit: trains AUV-Net on a dataset with a preset's multi-stage schedule, into a run folder.
+#include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
+
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <memory>
+#include <thread>
+
+#include "auvnet/learn/error.h"
+#include "auvnet/learn/io/fit.h"
+#include "progress_bar.h"
+
+namespace learn = auvnet::learn;
+
+namespace {
+
+std::atomic<bool> stop_requested{false};
+
+extern "C" void request_stop(int) { stop_requested = true; }
+
+torch::Device parse_device(const std::string& name) {
+  if (name == "cpu") return torch::kCPU;
+  if (name.rfind("cuda", 0) == 0) {
+    if (!torch::cuda::is_available()) {
+      throw learn::LearnError("--device " + name + ": this LibTorch has no usable CUDA (Debian's is CPU-only; build "
+                              "against a CUDA LibTorch with -DTorch_DIR=...)");
+    }
+    return torch::Device(name);
+  }
+  throw learn::LearnError("--device " + name + ": expected cpu, cuda or cuda:N");
+}
+
+std::string epoch_line(const learn::EpochReport& r, int epochs) {
+  char line[256];
+  std::snprintf(line, sizeof line,
+                "epoch %4d/%d  stage %d  color %.5f  normal %.5f  xyz %.5f  smooth %.6f  prior %.5f  total %.5f  %.1f s",
+                r.epoch + 1, epochs, r.stage + 1, r.color, r.normal, r.xyz, r.smooth, r.prior, r.total, r.seconds);
+  return line;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Trains AUV-Net (aligned UV maps) on a dataset made by auv-preprocess, with a preset's "
+               "multi-stage schedule. Writes checkpoints, a loss log and preview images into the run folder."};
+  learn::FitOptions options;
+  std::string device = "cpu";
+  int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  app.add_option("--dataset", options.dataset, "Dataset folder (auv-preprocess --output)");
+  app.add_option("--preset", options.preset, "Preset name (data/configs/NAME.toml) or .toml path");
+  app.add_option("--out", options.run, "Run folder")->required();
+  app.add_option("--epochs-scale", options.epochs_scale, "Multiply every stage's epochs by this")->capture_default_str();
+  app.add_option("--threads", threads, "CPU threads for LibTorch")->capture_default_str();
+  app.add_option("--device", device, "cpu, cuda or cuda:N")->capture_default_str();
+  app.add_option("--seed", options.seed, "Seed of the initial weights and of every random choice")->capture_default_str();
+  app.add_flag("--resume", options.resume, "Continue the run in --out where it stopped");
+  CLI11_PARSE(app, argc, argv);
+
+  spdlog::set_pattern("%^%l%$: %v");
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);  // progress lines appear at once in logs too
+  try {
+    if (!options.resume && (options.dataset.empty() || options.preset.empty())) {
+      throw learn::LearnError("a new run needs --dataset and --preset (or --resume an existing one)");
+    }
+    torch::set_num_threads(threads);  // Debian's LibTorch starts with one thread
+    options.device = parse_device(device);
+    std::signal(SIGINT, request_stop);
+    std::signal(SIGTERM, request_stop);
+
+    std::unique_ptr<auvnet::apps::ProgressBar> bar;
+    learn::FitCallbacks callbacks;
+    callbacks.message = [](const std::string& text) { std::printf("%s\n", text.c_str()); };
+    callbacks.should_stop = [] { return stop_requested.load(); };
+    int total_epochs = 0;
+    callbacks.on_step = [&](int epoch, int epochs, int step, int steps) {
+      if (!bar) bar = std::make_unique<auvnet::apps::ProgressBar>(static_cast<size_t>(epochs) * steps,
+                                                                  static_cast<size_t>(epoch) * steps + step - 1);
+      total_epochs = epochs;
+      bar->advance("epoch " + std::to_string(epoch + 1) + "/" + std::to_string(epochs));
+    };
+    callbacks.on_epoch = [&](const learn::EpochReport& r) {
+      const std::string line = epoch_line(r, total_epochs);
+      if (bar) bar->print(line); else std::printf("%s\n", line.c_str());
+    };
+    const learn::FitResult result = learn::fit(options, callbacks);
+    if (bar) bar->finish();
+    if (result == learn::FitResult::stopped) {
+      std::printf("stopped; checkpoint written. Continue with: auv-fit --out %s --resume\n", options.run.c_str());
+      return 130;
+    }
+    std::printf("done: %s\n", options.run.c_str());
+    return 0;
+  } catch (const std::exception& e) {
+    spdlog::error("{}", e.what());
+    return 2;
+  }
+}

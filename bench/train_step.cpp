@@ -1,0 +1,96 @@
+// Seconds per training step of the learner at the reference sizes (one shape, N = 16,384 points,
+// UV mapper 1024 wide, generators 1024/64 and 128/16, masker 512, z 256, 64^3 voxels, all five
+// losses, an Adam step). Needs only LibTorch, so it also runs on a CUDA machine built with
+// AUVNET_LEARN_ONLY.
+//   train_step [--device cpu|cuda] [--threads T] [--steps S] [--warmup W]
+#include <torch/torch.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "auvnet/learn/trainer.h"
+
+namespace learn = auvnet::learn;
+
+namespace {
+
+// A sphere of radius 0.45 sampled on a latitude-longitude grid, so each point's neighbours are
+// known without a search: the 8 grid cells around it.
+learn::TrainingShape grid_sphere(int rows, int cols, int resolution) {
+  const int64_t n = static_cast<int64_t>(rows) * cols;
+  const torch::Tensor theta = (torch::arange(rows).to(torch::kFloat) + 0.5) / rows * M_PI;
+  const torch::Tensor phi = torch::arange(cols).to(torch::kFloat) / cols * 2 * M_PI;
+  const auto grid = torch::meshgrid({theta, phi}, "ij");
+  const torch::Tensor normals = torch::stack({grid[0].sin() * grid[1].cos(), grid[0].cos(), grid[0].sin() * grid[1].sin()}, 2)
+                                    .reshape({n, 3});
+  learn::TrainingShape s;
+  s.name = "sphere";
+  s.normals = normals;
+  s.points = 0.45 * normals;
+  s.colors = (normals + 1) / 2;
+  std::vector<int64_t> lists(static_cast<size_t>(n * 8), -1);
+  for (int r = 0; r < rows; ++r) {
+    for (int c = 0; c < cols; ++c) {
+      int k = 0;
+      for (int dr = -1; dr <= 1; ++dr) {
+        for (int dc = -1; dc <= 1; ++dc) {
+          if ((dr == 0 && dc == 0) || r + dr < 0 || r + dr >= rows) continue;
+          lists[static_cast<size_t>((r * cols + c) * 8 + k++)] = (r + dr) * cols + (c + dc + cols) % cols;
+        }
+      }
+    }
+  }
+  s.neighbours = torch::tensor(lists).reshape({n, 8});
+  s.neighbour_counts = torch::full({n}, 8.0);
+  const torch::Tensor front = (normals.select(1, 1) > -0.5).to(torch::kFloat);
+  s.prior_masks = torch::stack({front, 1 - front}, 1);
+  s.prior_uv = torch::stack({s.points.select(1, 0), s.points.select(1, 2)}, 1);
+  s.voxels = torch::zeros({5, resolution, resolution, resolution});
+  const torch::Tensor cell = ((s.points + 0.5) * resolution).floor().to(torch::kInt64);
+  s.voxels.index_put_({0, cell.select(1, 0), cell.select(1, 1), cell.select(1, 2)}, 1.0);
+  return s;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string device = "cpu";
+  int threads = 0, steps = 10, warmup = 2;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    if (!std::strcmp(argv[i], "--device")) device = argv[i + 1];
+    else if (!std::strcmp(argv[i], "--threads")) threads = std::stoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--steps")) steps = std::stoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--warmup")) warmup = std::stoi(argv[i + 1]);
+    else {
+      std::fprintf(stderr, "unknown option %s\n", argv[i]);
+      return 2;
+    }
+  }
+  if (threads > 0) torch::set_num_threads(threads);
+  const learn::ModelOptions model;  // the reference sizes are the defaults
+  learn::TrainingOptions options;   // N = 16384, M = 2048
+  const learn::Schedule schedule{{{1, {1, 0.1, 10, 10, 1}, -1}}};
+  learn::Trainer trainer(model, options, schedule, {grid_sphere(256, 128, model.voxel_resolution)}, torch::Device(device));
+  std::printf("device %s, %d threads, N = %d points, M = %d anchors x %d neighbours\n", device.c_str(),
+              torch::get_num_threads(), options.batch.points, options.batch.anchors, options.batch.neighbours_per_anchor);
+  std::vector<double> seconds;
+  for (int s = 0; s < warmup + steps; ++s) {
+    const auto start = std::chrono::steady_clock::now();
+    const learn::LossTerms t = trainer.step(trainer.shapes()[0], schedule.stages[0].weights, static_cast<std::uint64_t>(s));
+    (void)t.total(schedule.stages[0].weights).item<double>();  // waits for the device
+    if (s >= warmup) seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  }
+  std::printf("median %.3f s per step over %d steps (min %.3f, max %.3f)\n", median(seconds), steps,
+              *std::min_element(seconds.begin(), seconds.end()), *std::max_element(seconds.begin(), seconds.end()));
+  return 0;
+}

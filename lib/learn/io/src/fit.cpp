@@ -1,0 +1,146 @@
+#include "auvnet/learn/io/fit.h"
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "auvnet/geometry/atomic_file.h"
+#include "auvnet/geometry/error.h"
+#include "auvnet/learn/error.h"
+#include "auvnet/learn/io/preset_file.h"
+#include "auvnet/learn/io/preview.h"
+#include "auvnet/learn/io/training_set_file.h"
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace auvnet::learn {
+
+fs::path checkpoint_file(const fs::path& run) { return run / "checkpoint.pt"; }
+fs::path preset_copy(const fs::path& run) { return run / "preset.toml"; }
+
+namespace {
+
+std::string read_text(const fs::path& file) {
+  std::ifstream in(file);
+  if (!in) throw LearnError(file.string() + ": cannot read");
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+void write_text(const fs::path& file, const std::string& text) {
+  try {
+    geometry::write_text_atomically(file, text);
+  } catch (const geometry::GeometryError& e) {
+    throw LearnError(e.what());
+  }
+}
+
+// The run's settings: made at the start of a new run, read back on resume.
+struct RunSettings {
+  fs::path dataset;
+  std::string preset_name;
+  double epochs_scale = 1;
+  std::uint64_t seed = 0;
+};
+
+RunSettings start_run(const FitOptions& o, const LearnPreset& preset) {
+  if (fs::exists(checkpoint_file(o.run))) {
+    throw LearnError(o.run.string() + ": already holds a run; continue it with --resume or choose another --out");
+  }
+  if (o.dataset.empty()) throw LearnError("a new run needs a dataset");
+  const RunSettings s{fs::absolute(o.dataset).lexically_normal(), preset.name, o.epochs_scale, o.seed};
+  fs::create_directories(o.run);
+  write_text(preset_copy(o.run), preset.text);
+  const json settings = {{"format", "auvnet-run"}, {"version", 1}, {"dataset", s.dataset.string()},
+                         {"preset", s.preset_name}, {"epochs_scale", s.epochs_scale}, {"seed", s.seed}};
+  write_text(o.run / "run.json", settings.dump(2) + "\n");
+  write_text(o.run / "losses.jsonl", "");
+  return s;
+}
+
+RunSettings resumed_run(const FitOptions& o) {
+  const fs::path file = o.run / "run.json";
+  if (!fs::exists(checkpoint_file(o.run))) throw LearnError(o.run.string() + ": no checkpoint to resume from");
+  try {
+    const json j = json::parse(read_text(file));
+    RunSettings s{j.at("dataset").get<std::string>(), j.at("preset").get<std::string>(), j.at("epochs_scale").get<double>(),
+                  j.at("seed").get<std::uint64_t>()};
+    if (!o.dataset.empty()) s.dataset = o.dataset;
+    return s;
+  } catch (const json::exception& e) {
+    throw LearnError(file.string() + ": malformed (" + e.what() + ")");
+  }
+}
+
+// Keeps the log lines of the epochs the checkpoint has (a crash may have logged later ones).
+void trim_log(const fs::path& log, int epochs_done) {
+  std::ifstream in(log);
+  std::string kept, line;
+  while (std::getline(in, line)) {
+    if (!line.empty() && json::parse(line).at("epoch").get<int>() < epochs_done) kept += line + "\n";
+  }
+  write_text(log, kept);
+}
+
+void append_log(const fs::path& log, const EpochReport& r) {
+  const json line = {{"epoch", r.epoch}, {"stage", r.stage + 1}, {"color", r.color}, {"normal", r.normal},
+                     {"xyz", r.xyz}, {"smooth", r.smooth}, {"prior", r.prior}, {"total", r.total},
+                     {"weights", {r.weights.color, r.weights.normal, r.weights.xyz, r.weights.smooth, r.weights.prior}},
+                     {"seconds", r.seconds}};
+  std::ofstream(log, std::ios::app) << line.dump() << "\n";
+}
+
+}  // namespace
+
+FitResult fit(const FitOptions& o, const FitCallbacks& callbacks) {
+  auto say = [&](const std::string& text) {
+    if (callbacks.message) callbacks.message(text);
+  };
+  LearnPreset preset;
+  RunSettings settings;
+  if (o.resume) {
+    settings = resumed_run(o);
+    preset = parse_learn_preset(read_text(preset_copy(o.run)), preset_copy(o.run));
+    if (!o.preset.empty() && load_learn_preset(o.preset).text != preset.text) {
+      throw LearnError(o.run.string() + ": the run was made with another preset than '" + o.preset + "'");
+    }
+  } else {
+    preset = load_learn_preset(o.preset);
+    settings = start_run(o, preset);
+  }
+  say("loading " + settings.dataset.string());
+  std::vector<TrainingShape> shapes = load_training_set(settings.dataset);
+  check_training_set(shapes, preset.model, settings.dataset);
+  TrainingOptions training = preset.training;
+  training.seed = settings.seed;
+  Trainer trainer(preset.model, training, preset.schedule.scaled(settings.epochs_scale), std::move(shapes), o.device);
+  const fs::path log = o.run / "losses.jsonl";
+  if (o.resume) {
+    trainer.load(checkpoint_file(o.run));
+    trim_log(log, trainer.epoch());
+    say("resuming at epoch " + std::to_string(trainer.epoch() + 1) + ", step " + std::to_string(trainer.step_in_epoch()));
+  }
+  const std::vector<TrainingShape> shown(trainer.shapes().begin(),
+                                         trainer.shapes().begin() + std::min<size_t>(static_cast<size_t>(o.preview_shapes), trainer.shapes().size()));
+  const int epochs = trainer.schedule().total_epochs();
+  say(std::to_string(trainer.shapes().size()) + " shapes, " + std::to_string(epochs) + " epochs, preset " + preset.name);
+
+  TrainCallbacks loop;
+  loop.should_stop = callbacks.should_stop;
+  loop.on_step = [&](int step, int steps) {
+    if (callbacks.on_step) callbacks.on_step(trainer.epoch(), epochs, step, steps);
+  };
+  loop.on_epoch = [&](const EpochReport& report) {
+    append_log(log, report);
+    write_previews(trainer.model(), shown, o.run / "previews", report.epoch + 1);
+    if ((report.epoch + 1) % training.checkpoint_every == 0) trainer.save(checkpoint_file(o.run));
+    if (callbacks.on_epoch) callbacks.on_epoch(report);
+  };
+  const bool finished = trainer.train(loop);
+  trainer.save(checkpoint_file(o.run));
+  return finished ? FitResult::finished : FitResult::stopped;
+}
+
+}  // namespace auvnet::learn

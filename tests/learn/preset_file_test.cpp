@@ -1,0 +1,92 @@
+#include "auvnet/learn/io/preset_file.h"
+
+#include <gtest/gtest.h>
+
+#include "auvnet/geometry/dataset_preset.h"
+#include "auvnet/geometry/prior.h"
+#include "auvnet/learn/error.h"
+
+namespace learn = auvnet::learn;
+namespace fs = std::filesystem;
+
+namespace {
+
+const char* kValid = R"(
+[dataset]
+up = "+y"
+front = "+x"
+prior = "shapenet-cars"
+
+[model]
+generators = [{ width = 64, bases = 8 }, { width = 32, bases = 4 }]
+
+[training]
+learning_rate = 1e-3
+
+[[stages]]
+epochs = 3
+weights = { color = 1, normal = 0.1, xyz = 10, smooth = 10, prior = 1 }
+prior_epochs = 1
+)";
+
+// The message of the LearnError that parsing `text` throws, or "" when it parses.
+std::string error_of(const std::string& text) {
+  try {
+    learn::parse_learn_preset(text, "test.toml");
+  } catch (const learn::LearnError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  return text.replace(text.find(from), from.size(), to);
+}
+
+}  // namespace
+
+TEST(PresetFile, ReadsEveryTable) {
+  const learn::LearnPreset p = learn::parse_learn_preset(kValid, "test.toml");
+  EXPECT_EQ(p.prior, "shapenet-cars");
+  EXPECT_EQ(p.model.generators[1].width, 32);
+  EXPECT_EQ(p.model.uv_mapper_width, 1024);  // not given: the reference size
+  EXPECT_DOUBLE_EQ(p.training.learning_rate, 1e-3);
+  ASSERT_EQ(p.schedule.stages.size(), 1u);
+  EXPECT_EQ(p.schedule.stages[0].prior_epochs, 1);
+  EXPECT_DOUBLE_EQ(p.schedule.stages[0].weights.xyz, 10);
+}
+
+TEST(PresetFile, WrongKeysAndValuesAreNamed) {
+  const std::pair<std::string, std::string> cases[] = {
+      {replaced(kValid, "learning_rate", "learning_rat"), "'learning_rat'"},
+      {replaced(kValid, "1e-3", "\"fast\""), "'learning_rate'"},
+      {replaced(kValid, "width = 64", "width = -64"), "'width'"},
+      {replaced(kValid, "[model]", "[model]\nmasker = \"three\""), "'masker'"},
+      {replaced(kValid, "prior = 1 }", "prior = 1, shine = 2 }"), "'shine'"},
+      {replaced(kValid, "epochs = 3", "epochs = 0"), "'epochs'"},
+      {replaced(kValid, "[training]", "[traning]"), "'traning'"},
+      {replaced(kValid, "[[stages]]", "[[stage]]"), "'stage'"},
+      {replaced(kValid, "[{ width = 64, bases = 8 }, ", "["), "2 generators"},
+      {"[model\n", "test.toml:1"}};
+  for (const auto& [text, expected] : cases) {
+    const std::string message = error_of(text);
+    EXPECT_NE(message.find("test.toml"), std::string::npos) << message;
+    EXPECT_NE(message.find(expected), std::string::npos) << "expected " << expected << " in: " << message;
+  }
+}
+
+TEST(PresetFile, EveryShippedPresetLoadsAndFitsItsPrior) {
+  int presets = 0;
+  for (const auto& entry : fs::directory_iterator(AUVNET_SOURCE_CONFIG_DIR)) {
+    if (entry.path().extension() != ".toml") continue;
+    ++presets;
+    const learn::LearnPreset p = learn::load_learn_preset(entry.path().string());
+    ASSERT_FALSE(p.prior.empty()) << entry.path();
+    EXPECT_EQ(auvnet::geometry::find_prior(p.prior).charts, p.model.charts()) << entry.path();
+  }
+  EXPECT_GE(presets, 8);
+  const learn::LearnPreset chairs = learn::load_learn_preset("shapenet-chairs");
+  EXPECT_EQ(chairs.model.masker, learn::MaskerKind::chair);
+  EXPECT_EQ(chairs.schedule.total_epochs(), 200);
+  EXPECT_EQ(learn::load_learn_preset("turbosquid-cars").schedule.stages[0].prior_epochs, 10);
+}
