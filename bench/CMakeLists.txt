@@ -1,7 +1,17 @@
 # Benchmarks that print figures for docs/results.md.
 option(AUVNET_BUILD_BENCH "Build the benchmark programs" ON)
+if(NOT AUVNET_BUILD_BENCH)
+  return()
+endif()
+
+# Seconds per training step at the reference sizes; LibTorch only, so it builds in a learner-only
+# build too (a CUDA machine).
+add_executable(train_step train_step.cpp)
+target_link_libraries(train_step PRIVATE auvnet::learn)
+target_compile_options(train_step PRIVATE -Wall -Wextra)
+
 # The geometry layer is absent from a learner-only build (AUVNET_LEARN_ONLY).
-if(NOT AUVNET_BUILD_BENCH OR NOT TARGET auvnet::geometry)
+if(NOT TARGET auvnet::geometry)
   return()
 endif()
 find_package(CLI11 CONFIG REQUIRED)
