@@ -103,6 +103,7 @@ FitResult fit(const FitOptions& o, const FitCallbacks& callbacks) {
   if (o.resume) {
     settings = resumed_run(o);
     preset = parse_learn_preset(read_text(preset_copy(o.run)), preset_copy(o.run));
+    preset.name = settings.preset_name;  // the copy's file name is "preset"; report the original
     if (!o.preset.empty() && load_learn_preset(o.preset).text != preset.text) {
       throw LearnError(o.run.string() + ": the run was made with another preset than '" + o.preset + "'");
     }
@@ -127,6 +128,8 @@ FitResult fit(const FitOptions& o, const FitCallbacks& callbacks) {
   const int epochs = trainer.schedule().total_epochs();
   say(std::to_string(trainer.shapes().size()) + " shapes, " + std::to_string(epochs) + " epochs, preset " + preset.name);
 
+  // The checkpoint carries the preset too, so it is complete on its own.
+  auto checkpoint = [&] { trainer.save(checkpoint_file(o.run), {{"preset", preset.text}, {"preset_name", preset.name}}); };
   TrainCallbacks loop;
   loop.should_stop = callbacks.should_stop;
   loop.on_step = [&](int step, int steps) {
@@ -135,11 +138,11 @@ FitResult fit(const FitOptions& o, const FitCallbacks& callbacks) {
   loop.on_epoch = [&](const EpochReport& report) {
     append_log(log, report);
     write_previews(trainer.model(), shown, o.run / "previews", report.epoch + 1);
-    if ((report.epoch + 1) % training.checkpoint_every == 0) trainer.save(checkpoint_file(o.run));
+    if ((report.epoch + 1) % training.checkpoint_every == 0) checkpoint();
     if (callbacks.on_epoch) callbacks.on_epoch(report);
   };
   const bool finished = trainer.train(loop);
-  trainer.save(checkpoint_file(o.run));
+  checkpoint();
   return finished ? FitResult::finished : FitResult::stopped;
 }
 

@@ -2,7 +2,8 @@
 // A training run on disk, what auv-fit does:
 //   RUN/run.json        dataset, preset name, seed, epochs scale
 //   RUN/preset.toml     the preset's text, so a run can always be resumed and read back
-//   RUN/checkpoint.pt   model, optimiser and position (written atomically)
+//   RUN/checkpoint.pt   model, optimiser, position (seed, epoch, step: every random draw is derived
+//                       from them) and the preset's text (written atomically)
 //   RUN/losses.jsonl    one line per epoch: every loss term, the weights, seconds
 //   RUN/previews/       epoch-NNNN-chart-K.png (preview.h)
 #include <cstdint>
