@@ -19,5 +19,5 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 
 # Simplification and baking over the shared VDrift cars (issue 9), with preview renders.
 add_executable(simplify_cars simplify_cars.cpp preview_render.cpp)
-target_link_libraries(simplify_cars PRIVATE auvnet::geometry opencv_imgproc opencv_imgcodecs CLI11::CLI11)
+target_link_libraries(simplify_cars PRIVATE auvnet::geometry auvnet::common opencv_imgproc opencv_imgcodecs CLI11::CLI11)
 target_compile_options(simplify_cars PRIVATE -Wall -Wextra)

@@ -5,11 +5,12 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
+
+#include "auvnet/common/stopwatch.h"
 #include <opencv2/imgproc.hpp>
 #include <string>
 #include <vector>
@@ -95,10 +96,10 @@ int main(int argc, char** argv) {
     const std::filesystem::path file = std::filesystem::path(cars) / name / "model.obj";
     try {
       const geo::Mesh original = geo::load_mesh(file);
-      const auto start = std::chrono::steady_clock::now();
+      const auvnet::Stopwatch clock;
       const geo::SimplifyResult result = geo::simplify_and_bake(original, options, file.string());
       Row row;
-      row.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      row.seconds = clock.elapsed();
       const geo::Mesh& baked = result.mesh;
       row.name = name;
       row.faces_before = static_cast<int>(original.F.rows());

@@ -6,13 +6,13 @@
 #include <torch/torch.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <string>
 #include <vector>
 
+#include "auvnet/common/stopwatch.h"
 #include "auvnet/learn/trainer.h"
 
 namespace learn = auvnet::learn;
@@ -85,10 +85,10 @@ int main(int argc, char** argv) {
               torch::get_num_threads(), options.batch.points, options.batch.anchors, options.batch.neighbours_per_anchor);
   std::vector<double> seconds;
   for (int s = 0; s < warmup + steps; ++s) {
-    const auto start = std::chrono::steady_clock::now();
+    const auvnet::Stopwatch clock;
     const learn::LossTerms t = trainer.step(trainer.shapes()[0], schedule.stages[0].weights, static_cast<std::uint64_t>(s));
     (void)t.total(schedule.stages[0].weights).item<double>();  // waits for the device
-    if (s >= warmup) seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    if (s >= warmup) seconds.push_back(clock.elapsed());
   }
   std::printf("median %.3f s per step over %d steps (min %.3f, max %.3f)\n", median(seconds), steps,
               *std::min_element(seconds.begin(), seconds.end()), *std::max_element(seconds.begin(), seconds.end()));

@@ -3,9 +3,10 @@
 // in place; otherwise (logs, CI) it prints nothing and lets the tool's own lines show progress.
 #include <unistd.h>
 
-#include <chrono>
 #include <cstdio>
 #include <string>
+
+#include "auvnet/common/stopwatch.h"
 
 namespace auvnet::apps {
 
@@ -39,7 +40,7 @@ class ProgressBar {
   void draw() {
     if (!interactive_) return;
     constexpr int kWidth = 30;
-    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    const double elapsed = clock_.elapsed();
     const double fraction = total_ == 0 ? 1.0 : static_cast<double>(done_) / static_cast<double>(total_);
     const int filled = static_cast<int>(fraction * kWidth);
     std::string bar(static_cast<size_t>(filled), '=');
@@ -56,7 +57,7 @@ class ProgressBar {
   size_t first_;
   bool interactive_;
   std::string label_;
-  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+  Stopwatch clock_;
 };
 
 }  // namespace auvnet::apps

@@ -2,10 +2,10 @@
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
-#include <chrono>
 #include <cstdio>
 #include <thread>
 
+#include "auvnet/common/stopwatch.h"
 #include "auvnet/geometry/dataset_preset.h"
 #include "auvnet/geometry/error.h"
 #include "auvnet/geometry/preprocess_batch.h"
@@ -55,7 +55,7 @@ int run(const Arguments& args) {
               args.shard.c_str(), args.output.c_str(), args.jobs);
 
   auvnet::apps::ProgressBar bar(shapes.size());
-  const auto start = std::chrono::steady_clock::now();
+  const auvnet::Stopwatch clock;
   const auto results = geo::preprocess_batch(shapes, args.output, settings, args.jobs, [&](const geo::ShapeResult& r) {
     for (const std::string& warning : r.warnings) bar.print("warning: " + warning);
     if (r.outcome == geo::Outcome::processed) bar.print(stage_line(r.source.name, r.times));
@@ -64,7 +64,7 @@ int run(const Arguments& args) {
     bar.advance(r.source.name);
   });
   bar.finish();
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double wall = clock.elapsed();
 
   geo::StageTimes sum;
   int processed = 0, skipped = 0, failed = 0;

@@ -11,7 +11,7 @@
 #include "auvnet/geometry/simplify_and_bake.h"
 #include "auvnet/geometry/voxelize.h"
 #include "auvnet/common/random.h"
-#include "stopwatch.h"
+#include "auvnet/common/stopwatch.h"
 
 namespace auvnet::geometry {
 

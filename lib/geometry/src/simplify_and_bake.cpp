@@ -1,11 +1,11 @@
 #include "auvnet/geometry/simplify_and_bake.h"
 
+#include "auvnet/common/stopwatch.h"
 #include "auvnet/geometry/atlas.h"
 #include "auvnet/geometry/bake.h"
 #include "auvnet/geometry/error.h"
 #include "auvnet/geometry/simplify.h"
 #include "auvnet/geometry/wrap.h"
-#include "stopwatch.h"
 
 namespace auvnet::geometry {
 

@@ -1,9 +1,9 @@
 #include "auvnet/learn/trainer.h"
 
-#include <chrono>
 #include <numeric>
 
 #include "auvnet/common/random.h"
+#include "auvnet/common/stopwatch.h"
 #include "auvnet/learn/error.h"
 
 namespace fs = std::filesystem;
@@ -79,9 +79,9 @@ bool Trainer::train(const TrainCallbacks& callbacks) {
     const std::vector<size_t> order = shape_order(epoch_);
     while (step_ < steps) {
       if (callbacks.should_stop && callbacks.should_stop()) return false;
-      const auto start = std::chrono::steady_clock::now();
+      const Stopwatch clock;
       const LossTerms t = step(shapes_[order[static_cast<size_t>(step_)]], weights, step_seed(options_.seed, epoch_, step_));
-      const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      const double seconds = clock.elapsed();
       const torch::Tensor values = torch::stack({t.color, t.normal, t.xyz, t.smooth, t.prior, t.total(weights)});
       sums_.slice(0, 0, 6) += values.detach().to(torch::kCPU, torch::kFloat64);
       sums_[6] += seconds;
