@@ -37,6 +37,7 @@ if(NOT AUVNET_LEARN_ONLY)
     io/src/fit.cpp
     io/src/preset_file.cpp
     io/src/preview.cpp
+    io/src/text_file.cpp
     io/src/training_set_file.cpp
   )
   add_library(auvnet::learn_io ALIAS auvnet_learn_io)

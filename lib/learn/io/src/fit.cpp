@@ -2,14 +2,12 @@
 
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
-#include "auvnet/geometry/atomic_file.h"
-#include "auvnet/geometry/error.h"
 #include "auvnet/learn/error.h"
 #include "auvnet/learn/io/preset_file.h"
 #include "auvnet/learn/io/preview.h"
 #include "auvnet/learn/io/training_set_file.h"
+#include "text_file.h"
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -20,22 +18,6 @@ fs::path checkpoint_file(const fs::path& run) { return run / "checkpoint.pt"; }
 fs::path preset_copy(const fs::path& run) { return run / "preset.toml"; }
 
 namespace {
-
-std::string read_text(const fs::path& file) {
-  std::ifstream in(file);
-  if (!in) throw LearnError(file.string() + ": cannot read");
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-void write_text(const fs::path& file, const std::string& text) {
-  try {
-    geometry::write_text_atomically(file, text);
-  } catch (const geometry::GeometryError& e) {
-    throw LearnError(e.what());
-  }
-}
 
 // The run's settings: made at the start of a new run, read back on resume.
 struct RunSettings {

@@ -1,14 +1,13 @@
 #include "auvnet/learn/io/preset_file.h"
 
 #include <algorithm>
-#include <fstream>
-#include <sstream>
 #include <toml++/toml.h>
 #include <vector>
 
 #include "auvnet/geometry/dataset_preset.h"
 #include "auvnet/geometry/error.h"
 #include "auvnet/learn/error.h"
+#include "text_file.h"
 
 namespace fs = std::filesystem;
 
@@ -197,10 +196,7 @@ LearnPreset load_learn_preset(const std::string& name_or_path) {
   } catch (const geometry::GeometryError& e) {
     throw LearnError(e.what());
   }
-  std::ifstream in(file);
-  std::stringstream text;
-  text << in.rdbuf();
-  return parse_learn_preset(text.str(), file);
+  return parse_learn_preset(read_text(file), file);
 }
 
 }  // namespace auvnet::learn

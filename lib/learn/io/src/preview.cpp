@@ -4,9 +4,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "auvnet/geometry/atomic_file.h"
-#include "auvnet/geometry/error.h"
-#include "auvnet/learn/error.h"
+#include "text_file.h"
 
 namespace fs = std::filesystem;
 
@@ -48,11 +46,7 @@ cv::Mat scatter(const ShapeView& view, int64_t chart, const torch::Tensor& lo, d
 void write_png(const fs::path& file, const cv::Mat& image) {
   std::vector<uchar> bytes;
   cv::imencode(".png", image, bytes);
-  try {
-    geometry::write_text_atomically(file, std::string(bytes.begin(), bytes.end()));
-  } catch (const geometry::GeometryError& e) {
-    throw LearnError(e.what());
-  }
+  write_text(file, std::string(bytes.begin(), bytes.end()));
 }
 
 }  // namespace
@@ -70,7 +64,8 @@ void write_previews(AuvNet& model, const std::vector<TrainingShape>& shapes, con
     view.colors = shape.colors.slice(0, 0, n).to(torch::kCPU);
     views.push_back(view);
   }
-  // One square UV window for every panel, around the span of all shown points.
+  // One square UV window for every panel, around the span of all shown points (on the CPU, like
+  // the views).
   torch::Tensor all = views[0].uv;
   for (size_t i = 1; i < views.size(); ++i) all = torch::cat({all, views[i].uv});
   const torch::Tensor lo_all = std::get<0>(all.min(0)), hi_all = std::get<0>(all.max(0));
@@ -90,7 +85,7 @@ void write_previews(AuvNet& model, const std::vector<TrainingShape>& shapes, con
       const torch::Tensor painted =
           model->generators[static_cast<size_t>(k)]->render(grid_uv, model->generator_coefficients(views[static_cast<size_t>(c)].code, k)).to(torch::kCPU);
       const cv::Mat panels[4] = {to_image(painted.slice(1, 0, 3), cell), to_image(painted.slice(1, 3, 6), cell),
-                                 to_image(painted.slice(1, 6, 9), cell), scatter(views[static_cast<size_t>(c)], k, lo.to(torch::kCPU), span, cell)};
+                                 to_image(painted.slice(1, 6, 9), cell), scatter(views[static_cast<size_t>(c)], k, lo, span, cell)};
       for (int r = 0; r < 4; ++r) panels[r].copyTo(sheet(cv::Rect(c * (cell + kGap), r * (cell + kGap), cell, cell)));
     }
     char name[64];
