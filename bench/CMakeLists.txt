@@ -18,6 +18,11 @@ find_package(CLI11 CONFIG REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 
 # Simplification and baking over the shared VDrift cars (issue 9), with preview renders.
-add_executable(simplify_cars simplify_cars.cpp preview_render.cpp)
-target_link_libraries(simplify_cars PRIVATE auvnet::geometry auvnet::common opencv_imgproc opencv_imgcodecs CLI11::CLI11)
+add_executable(simplify_cars simplify_cars.cpp)
+target_link_libraries(simplify_cars PRIVATE auvnet::geometry auvnet::texture auvnet::common opencv_imgproc opencv_imgcodecs CLI11::CLI11)
 target_compile_options(simplify_cars PRIVATE -Wall -Wextra)
+
+# Aligned texture export over a run's cars (issue 5): time and fidelity, raster against splat.
+add_executable(export_cars export_cars.cpp)
+target_link_libraries(export_cars PRIVATE auvnet::texture auvnet::geometry auvnet::common CLI11::CLI11)
+target_compile_options(export_cars PRIVATE -Wall -Wextra)

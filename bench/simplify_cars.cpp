@@ -21,7 +21,7 @@
 #include "auvnet/geometry/surface_distance.h"
 #include "auvnet/geometry/topology.h"
 #include "auvnet/geometry/wrap.h"
-#include "preview_render.h"
+#include "auvnet/texture/render.h"
 
 namespace geo = auvnet::geometry;
 
@@ -45,8 +45,8 @@ void write_preview(const geo::Mesh& before, const geo::Mesh& after, const std::f
   cv::Mat rows[2];
   for (int r = 0; r < 2; ++r) {
     const geo::Mesh& mesh = r == 0 ? before : after;
-    cv::hconcat(auvnet::bench::render_preview(mesh, views[0], up, 480, 360),
-                auvnet::bench::render_preview(mesh, views[1], up, 480, 360), rows[r]);
+    cv::hconcat(auvnet::texture::render_preview(mesh, views[0], up, 480, 360),
+                auvnet::texture::render_preview(mesh, views[1], up, 480, 360), rows[r]);
   }
   cv::Mat image;
   cv::vconcat(rows[0], rows[1], image);

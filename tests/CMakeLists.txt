@@ -72,3 +72,16 @@ target_compile_definitions(learn_io_tests PRIVATE
   AUVNET_SHARED_DATA_DIR="${AUVNET_SHARED_DATA_DIR}" AUVNET_SOURCE_CONFIG_DIR="${AUVNET_SOURCE_CONFIG_DIR}")
 target_link_libraries(learn_io_tests PRIVATE auvnet::learn_io auvnet::geometry opencv_core GTest::gtest GTest::gtest_main)
 gtest_discover_tests(learn_io_tests DISCOVERY_TIMEOUT 120)
+
+# Post-processing: seams, atlas, chart textures, textured OBJ/GLB files.
+add_executable(texture_tests
+  texture/atlas_grid_test.cpp
+  texture/chart_texture_test.cpp
+  texture/export_test.cpp
+  texture/seams_test.cpp
+  geometry/test_meshes.cpp
+)
+target_include_directories(texture_tests PRIVATE geometry)
+target_compile_definitions(texture_tests PRIVATE AUVNET_SHARED_DATA_DIR="${AUVNET_SHARED_DATA_DIR}")
+target_link_libraries(texture_tests PRIVATE auvnet::texture auvnet::geometry opencv_core GTest::gtest GTest::gtest_main)
+gtest_discover_tests(texture_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} DISCOVERY_TIMEOUT 60)

@@ -7,6 +7,7 @@ find_package(nanoflann CONFIG REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(tomlplusplus CONFIG REQUIRED)
 find_package(nlohmann_json CONFIG REQUIRED)
+find_package(fmt CONFIG REQUIRED)
 find_package(Threads REQUIRED)
 
 add_library(auvnet_geometry SHARED
@@ -16,6 +17,8 @@ add_library(auvnet_geometry SHARED
   src/cgal_mesh.cpp
   src/dataset.cpp
   src/dataset_preset.cpp
+  src/export_glb.cpp
+  src/export_obj.cpp
   src/frame.cpp
   src/hdf5_file.cpp
   src/import.cpp
@@ -26,14 +29,17 @@ add_library(auvnet_geometry SHARED
   src/prior.cpp
   src/prior_chairs.cpp
   src/sample.cpp
+  src/shape_mesh.cpp
   src/shape_sources.cpp
   src/simplify.cpp
   src/simplify_and_bake.cpp
   src/surface_distance.cpp
   src/surface_point.cpp
+  src/texture_fill.cpp
   src/texture_lookup.cpp
   src/topology.cpp
   src/triangle_tree.cpp
+  src/uv_raster.cpp
   src/voxelize.cpp
   src/wrap.cpp
 )
@@ -51,7 +57,7 @@ target_compile_definitions(auvnet_geometry PRIVATE
 target_link_libraries(auvnet_geometry
   PUBLIC Eigen3::Eigen opencv_core
   PRIVATE auvnet::common CGAL::CGAL opencv_imgproc opencv_imgcodecs opencv_photo assimp::assimp nanoflann::nanoflann HDF5::HDF5
-          tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json Threads::Threads)
+          tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json fmt::fmt Threads::Threads)
 
 install(TARGETS auvnet_geometry EXPORT auvnetTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -38,6 +38,7 @@ if(NOT AUVNET_LEARN_ONLY)
     io/src/preset_file.cpp
     io/src/preview.cpp
     io/src/text_file.cpp
+    io/src/trained_model.cpp
     io/src/training_set_file.cpp
   )
   add_library(auvnet::learn_io ALIAS auvnet_learn_io)

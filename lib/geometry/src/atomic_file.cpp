@@ -15,7 +15,10 @@ void write_atomically(const fs::path& target, const std::function<void(const fs:
   static std::atomic<unsigned> counter{0};
   std::error_code error;
   if (target.has_parent_path()) fs::create_directories(target.parent_path(), error);
-  if (error) throw GeometryError(target.parent_path().string() + ": cannot create folder (" + error.message() + ")");
+  if (error) {
+    throw GeometryError(target.string() + ": cannot create its folder " + target.parent_path().string() + " (" +
+                        error.message() + ")");
+  }
   // Hidden, and unique per process and call, so parallel writers never share a temporary file.
   const fs::path temporary = target.parent_path() / ("." + target.filename().string() + ".tmp" +
                                                      std::to_string(::getpid()) + "-" +

@@ -3,120 +3,18 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
-#include <opencv2/imgproc.hpp>
 #include <optional>
-#include <opencv2/photo.hpp>
 #include <thread>
 #include <vector>
 
 #include "auvnet/geometry/error.h"
 #include "auvnet/geometry/surface_point.h"
+#include "auvnet/geometry/texture_fill.h"
+#include "auvnet/geometry/uv_raster.h"
 #include "triangle_tree.h"
 
 namespace auvnet::geometry {
 
-namespace {
-
-// Which surface point a texel shows: face and barycentric coordinates, and how far (in texels)
-// its centre lies outside that face (0 inside).
-struct TexelSource {
-  int face = -1;
-  Eigen::Vector3d bary;
-  double outside = INFINITY;
-};
-
-// Rasterises every face in texture space; a texel takes the face it lies in, or else the
-// nearest face within one texel.
-std::vector<TexelSource> texel_sources(const Eigen::MatrixXi& F, const Eigen::MatrixXd& UV, const Eigen::MatrixXi& FUV,
-                                       int size) {
-  std::vector<TexelSource> sources(static_cast<size_t>(size) * size);
-  for (Eigen::Index f = 0; f < F.rows(); ++f) {
-    // Texel space with v upwards: texel (col, row) has its centre at (col + 0.5, size - row - 0.5).
-    Eigen::Vector2d q[3];
-    for (int k = 0; k < 3; ++k) q[k] = UV.row(FUV(f, k)).transpose() * size;
-    const Eigen::Vector2d e1 = q[1] - q[0], e2 = q[2] - q[0];
-    const double det = e1.x() * e2.y() - e1.y() * e2.x();
-    if (!(std::abs(det) > 1e-12)) continue;
-    const Eigen::Vector2d lo = q[0].cwiseMin(q[1]).cwiseMin(q[2]), hi = q[0].cwiseMax(q[1]).cwiseMax(q[2]);
-    const int col0 = std::max(0, static_cast<int>(std::floor(lo.x() - 1.5)));
-    const int col1 = std::min(size - 1, static_cast<int>(std::ceil(hi.x() + 0.5)));
-    const int y0 = std::max(0, static_cast<int>(std::floor(lo.y() - 1.5)));
-    const int y1 = std::min(size - 1, static_cast<int>(std::ceil(hi.y() + 0.5)));
-    for (int y = y0; y <= y1; ++y) {
-      for (int col = col0; col <= col1; ++col) {
-        const Eigen::Vector2d c = Eigen::Vector2d(col + 0.5, y + 0.5) - q[0];
-        const double s = (c.x() * e2.y() - c.y() * e2.x()) / det;
-        const double t = (e1.x() * c.y() - e1.y() * c.x()) / det;
-        Eigen::Vector3d bary(1.0 - s - t, s, t);
-        double outside = 0.0;
-        if (bary.minCoeff() < 0.0) {
-          // Clamp onto the triangle (a close stand-in for its nearest point) and measure.
-          bary = bary.cwiseMax(0.0);
-          bary /= bary.sum();
-          const Eigen::Vector2d on = bary[0] * q[0] + bary[1] * q[1] + bary[2] * q[2];
-          outside = (on - (c + q[0])).norm();
-          if (outside > 1.0) continue;
-        }
-        TexelSource& source = sources[static_cast<size_t>(size - 1 - y) * size + col];
-        if (outside < source.outside) source = {static_cast<int>(f), bary, outside};
-      }
-    }
-  }
-  return sources;
-}
-
-cv::Vec4b to_texel(const Eigen::Vector4f& rgba) {
-  cv::Vec4b texel;
-  for (int c = 0; c < 4; ++c) texel[c] = cv::saturate_cast<uchar>(std::lround(std::clamp(rgba[c], 0.0f, 1.0f) * 255.0f));
-  return texel;
-}
-
-// Telea inpainting of the masked texels, colour and alpha separately (cv::inpaint takes 1 or 3
-// channels).
-void inpaint_rgba(cv::Mat& rgba, const cv::Mat& mask, double radius) {
-  if (cv::countNonZero(mask) == 0) return;
-  cv::Mat rgb, alpha;
-  cv::cvtColor(rgba, rgb, cv::COLOR_RGBA2RGB);
-  cv::extractChannel(rgba, alpha, 3);
-  cv::inpaint(rgb, mask, rgb, radius, cv::INPAINT_TELEA);
-  cv::inpaint(alpha, mask, alpha, radius, cv::INPAINT_TELEA);
-  cv::Mat channels[4];
-  cv::split(rgb, channels);
-  channels[3] = alpha;
-  cv::merge(channels, 4, rgba);
-}
-
-// Grows the colours of `filled` texels outwards over texels outside every chart, one ring per
-// step (each new texel the mean of its filled 8-neighbours). cv::inpaint would do the same but is
-// far slower on the thin bands around hundreds of charts.
-void grow_gutter(cv::Mat& rgba, cv::Mat filled, const cv::Mat& charts, int steps) {
-  filled = filled.clone();
-  for (int step = 0; step < steps; ++step) {
-    cv::Mat next = filled.clone();
-    for (int row = 0; row < rgba.rows; ++row) {
-      for (int col = 0; col < rgba.cols; ++col) {
-        if (filled.at<uchar>(row, col) || charts.at<uchar>(row, col)) continue;
-        cv::Vec4i sum(0, 0, 0, 0);
-        int count = 0;
-        for (int dr = -1; dr <= 1; ++dr) {
-          for (int dc = -1; dc <= 1; ++dc) {
-            const int r = row + dr, c = col + dc;
-            if (r < 0 || c < 0 || r >= rgba.rows || c >= rgba.cols || !filled.at<uchar>(r, c)) continue;
-            sum += cv::Vec4i(rgba.at<cv::Vec4b>(r, c));
-            ++count;
-          }
-        }
-        if (count == 0) continue;
-        cv::Vec4b& texel = rgba.at<cv::Vec4b>(row, col);
-        for (int k = 0; k < 4; ++k) texel[k] = static_cast<uchar>((sum[k] + count / 2) / count);
-        next.at<uchar>(row, col) = 255;
-      }
-    }
-    filled = next;
-  }
-}
-
-}  // namespace
 
 cv::Mat bake_texture(const Mesh& original, const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
                      const Eigen::MatrixXd& UV, const Eigen::MatrixXi& FUV, const BakeOptions& options) {
@@ -124,7 +22,7 @@ cv::Mat bake_texture(const Mesh& original, const Eigen::MatrixXd& V, const Eigen
   if (options.size <= 0) throw GeometryError("bake: the texture size must be positive");
   const TriangleTree tree(original.V, original.F);
   const int size = options.size;
-  const std::vector<TexelSource> sources = texel_sources(F, UV, FUV, size);
+  const std::vector<TexelSource> sources = rasterize_uv(UV, FUV, all_faces(F.rows()), size);
   std::vector<int> texels;
   for (size_t i = 0; i < sources.size(); ++i) {
     if (sources[i].face >= 0) texels.push_back(static_cast<int>(i));

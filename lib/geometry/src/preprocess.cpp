@@ -4,11 +4,10 @@
 
 #include "auvnet/geometry/dataset.h"
 #include "auvnet/geometry/error.h"
-#include "auvnet/geometry/import.h"
 #include "auvnet/geometry/neighbours.h"
 #include "auvnet/geometry/prior.h"
 #include "auvnet/geometry/sample.h"
-#include "auvnet/geometry/simplify_and_bake.h"
+#include "auvnet/geometry/shape_mesh.h"
 #include "auvnet/geometry/voxelize.h"
 #include "auvnet/common/random.h"
 #include "auvnet/common/stopwatch.h"
@@ -41,18 +40,10 @@ StageTimes preprocess_shape(const ShapeSource& source, const std::filesystem::pa
   record.source = std::filesystem::absolute(source.mesh).lexically_normal();  // usable from anywhere
   record.settings = settings.to_json();
 
-  ImportOptions import;
-  import.texture_override = settings.texture;
-  import.warn = warn;
-  Mesh mesh = load_mesh(source.mesh, import);
+  Mesh mesh = load_source_mesh(source.mesh, settings.texture, warn);
   times.load = clock.lap();
 
-  if (settings.simplify_faces > 0) {
-    SimplifyOptions simplify;
-    simplify.target_faces = settings.simplify_faces;
-    simplify.threads = 1;  // the batch runs shapes in parallel already
-    mesh = simplify_and_bake(mesh, simplify, source.mesh.string()).mesh;
-  }
+  if (settings.simplify_faces > 0) mesh = simplify_source_mesh(mesh, settings.simplify_faces, source.mesh);
   times.simplify = clock.lap();
 
   record.material_count = static_cast<int>(mesh.materials.size());

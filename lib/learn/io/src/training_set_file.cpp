@@ -16,6 +16,8 @@ torch::Tensor tensor_of(const Matrix& m, torch::ScalarType type) {
   return torch::from_blob(const_cast<typename Matrix::Scalar*>(m.data()), {m.rows(), m.cols()}, type).clone();
 }
 
+}  // namespace
+
 TrainingShape to_training_shape(const geometry::ShapeRecord& r) {
   TrainingShape s;
   s.name = r.name;
@@ -34,8 +36,6 @@ TrainingShape to_training_shape(const geometry::ShapeRecord& r) {
   }
   return s;
 }
-
-}  // namespace
 
 std::vector<TrainingShape> load_training_set(const fs::path& dataset, const std::function<void(size_t, size_t)>& progress) {
   try {

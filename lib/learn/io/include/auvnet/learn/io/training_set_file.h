@@ -7,7 +7,14 @@
 #include "auvnet/learn/model_options.h"
 #include "auvnet/learn/training_shape.h"
 
+namespace auvnet::geometry {
+struct ShapeRecord;
+}
+
 namespace auvnet::learn {
+
+// One shape file's record (geometry/dataset.h) as tensors on the CPU.
+TrainingShape to_training_shape(const geometry::ShapeRecord& record);
 
 // Every shape of the dataset's manifest, on the CPU, in manifest (name) order.
 // `progress(done, total)` after each shape. Throws LearnError naming the file on any problem.

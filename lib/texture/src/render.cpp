@@ -1,13 +1,15 @@
-#include "preview_render.h"
+#include "auvnet/texture/render.h"
 
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <opencv2/imgproc.hpp>
 #include <vector>
 
 #include "auvnet/geometry/surface_point.h"
+#include "auvnet/texture/error.h"
 
-namespace auvnet::bench {
+namespace auvnet::texture {
 
 cv::Mat render_preview(const geometry::Mesh& mesh, const Eigen::Vector3d& eye, const Eigen::Vector3d& up, int width,
                        int height) {
@@ -60,4 +62,32 @@ cv::Mat render_preview(const geometry::Mesh& mesh, const Eigen::Vector3d& eye, c
   return image;
 }
 
-}  // namespace auvnet::bench
+cv::Mat contact_sheet(const std::vector<std::vector<cv::Mat>>& rows, const std::vector<std::string>& row_labels,
+                      const std::vector<std::string>& column_labels) {
+  if (rows.empty() || rows[0].empty()) throw TextureError("a contact sheet needs at least one image");
+  const cv::Size cell = rows[0][0].size();
+  const int left = row_labels.empty() ? 0 : 120, top = column_labels.empty() ? 0 : 28;
+  size_t columns = 0;
+  for (const auto& row : rows) columns = std::max(columns, row.size());
+  cv::Mat sheet(top + cell.height * static_cast<int>(rows.size()), left + cell.width * static_cast<int>(columns), CV_8UC3,
+                cv::Scalar::all(255));
+  auto caption = [&](const std::string& text, cv::Point at) {
+    cv::putText(sheet, text, at, cv::FONT_HERSHEY_SIMPLEX, 0.55, cv::Scalar::all(0), 1, cv::LINE_AA);
+  };
+  for (size_t c = 0; c < column_labels.size() && c < columns; ++c) {
+    caption(column_labels[c], {left + static_cast<int>(c) * cell.width + 6, top - 8});
+  }
+  for (size_t r = 0; r < rows.size(); ++r) {
+    const int y = top + static_cast<int>(r) * cell.height;
+    if (r < row_labels.size()) caption(row_labels[r], {6, y + cell.height / 2});
+    for (size_t c = 0; c < rows[r].size(); ++c) {
+      if (rows[r][c].size() != cell || rows[r][c].type() != CV_8UC3) {
+        throw TextureError("contact sheet: the images differ in size or type");
+      }
+      rows[r][c].copyTo(sheet(cv::Rect(left + static_cast<int>(c) * cell.width, y, cell.width, cell.height)));
+    }
+  }
+  return sheet;
+}
+
+}  // namespace auvnet::texture

@@ -1,0 +1,59 @@
+// auv-export: a run's aligned UVs and textures for every shape of a dataset, as OBJ/MTL + PNG per
+// chart, an atlas OBJ and a GLB per shape.
+#include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
+
+#include <cstdio>
+#include <memory>
+#include <thread>
+
+#include "auvnet/texture/export_run.h"
+#include "progress_bar.h"
+
+namespace texture = auvnet::texture;
+
+int main(int argc, char** argv) {
+  CLI::App app{"Exports a run's aligned UV maps: per shape, the original mesh with the learned UVs, one aligned "
+               "texture image per chart (inpainted), an atlas OBJ and a GLB."};
+  texture::ExportOptions options;
+  options.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  std::string frame = "normalised";
+  app.add_option("--run", options.run, "Run folder (auv-fit --out)")->required();
+  app.add_option("--dataset", options.dataset, "Dataset folder; default: the run's");
+  app.add_option("--out", options.out, "Output folder (one sub-folder per shape)")->required();
+  app.add_option("--shapes", options.shapes, "Only these shapes (names)")->delimiter(',');
+  app.add_option("--size", options.texture.size, "Chart images are SIZE x SIZE")->capture_default_str();
+  app.add_option("--frame", frame, "Coordinates of the written meshes: normalised (the dataset's) or source "
+                                   "(the input files')")->capture_default_str()->check(CLI::IsMember({"normalised", "source"}));
+  app.add_option("--threads", options.threads, "CPU threads for LibTorch")->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+  options.frame = frame == "source" ? texture::ExportFrame::source : texture::ExportFrame::normalised;
+
+  spdlog::set_pattern("%^%l%$: %v");
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);
+  try {
+    std::unique_ptr<auvnet::apps::ProgressBar> bar;
+    size_t failed = 0;
+    texture::ExportCallbacks callbacks;
+    callbacks.message = [&](const std::string& text) {
+      if (text.find("not exported") != std::string::npos) ++failed;
+      if (bar) bar->print(text); else std::printf("%s\n", text.c_str());
+    };
+    callbacks.on_shape = [&](const texture::ExportedShapeReport& r, size_t done, size_t total) {
+      if (!bar) bar = std::make_unique<auvnet::apps::ProgressBar>(total, done - 1);
+      char line[256];
+      std::snprintf(line, sizeof line, "%zu/%zu %-12s %7ld faces %7ld uvs  load %.2f s  map+texture %.2f s  write %.2f s",
+                    done, total, r.name.c_str(), r.faces, r.texture_coordinates, r.load_seconds, r.map_seconds,
+                    r.write_seconds);
+      bar->print(line);
+      bar->advance(r.name);
+    };
+    const auto reports = texture::export_run(options, callbacks);
+    if (bar) bar->finish();
+    std::printf("exported %zu shapes into %s\n", reports.size(), options.out.c_str());
+    return failed > 0 ? 1 : 0;
+  } catch (const std::exception& e) {
+    spdlog::error("{}", e.what());
+    return 2;
+  }
+}

@@ -1,0 +1,24 @@
+#pragma once
+// Filling the texels of a texture that no surface covers, so that filtering and other shapes'
+// lookups read plausible colours instead of the background.
+#include <Eigen/Core>
+#include <opencv2/core.hpp>
+
+namespace auvnet::geometry {
+
+// Telea inpainting (cv::inpaint) of the texels where `mask` (CV_8UC1) is non-zero, colour and
+// alpha separately (cv::inpaint takes 1 or 3 channels).
+//   rgba  CV_8UC4, changed in place
+void inpaint_rgba(cv::Mat& rgba, const cv::Mat& mask, double radius);
+
+// Grows the colours of `filled` texels (CV_8UC1 non-zero) outwards, one ring per step, each new
+// texel the mean of its filled 8-neighbours; texels in `keep` (CV_8UC1 non-zero, may be empty)
+// are never overwritten. A gutter around charts, far faster than cv::inpaint on thin bands.
+//   rgba     CV_8UC4, changed in place
+//   returns  the filled mask after growing
+cv::Mat grow_gutter(cv::Mat& rgba, const cv::Mat& filled, const cv::Mat& keep, int steps);
+
+// The RGBA texel of a colour in [0, 1] (clamped, rounded).
+cv::Vec4b to_texel(const Eigen::Vector4f& rgba);
+
+}  // namespace auvnet::geometry

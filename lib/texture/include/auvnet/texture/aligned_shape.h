@@ -1,0 +1,33 @@
+#pragma once
+// One shape with the run's aligned UVs and textures: each face in the chart the masker gives its
+// centre, each vertex at the UV mapper's coordinate (split along chart seams), one texture image
+// per chart resampled from the shape's own texture.
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "auvnet/geometry/mesh.h"
+#include "auvnet/geometry/voxelize.h"
+#include "auvnet/texture/chart_frames.h"
+#include "auvnet/texture/chart_texture.h"
+#include "auvnet/texture/surface_mapper.h"
+
+namespace auvnet::texture {
+
+struct AlignedShape {
+  // The original's positions, faces (all of them, in order) and normals; UV and FUV in the charts'
+  // images; FM = the chart of each face; one material per chart whose texture is the chart's image
+  // (texture_path "chart-K.png").
+  geometry::Mesh mesh;
+  std::vector<ChartTexture> charts;  // the same images, with the face behind each texel
+};
+
+// `mesh` is the shape in the dataset's normalised frame (geometry/shape_mesh.h), `voxels` its
+// grid from the dataset (the encoder's input).
+AlignedShape align_shape(const SurfaceMapper& mapper, const ChartFrames& frames, const geometry::VoxelGrid& voxels,
+                         const geometry::Mesh& mesh, const TextureOptions& options);
+
+// "chart-K.png": the file name of chart K's image beside an exported mesh.
+std::string chart_image_name(int chart);
+
+}  // namespace auvnet::texture

@@ -1,0 +1,36 @@
+#pragma once
+// The aligned texture image of one chart: every face of the chart rasterised into UV space, each
+// covered texel reading the original surface's colour at its own surface point (an exact
+// resampling of the original texture, not a splat of sampled points); the rest filled so that
+// filtering at chart borders and other shapes' lookups never read the empty background.
+#include <Eigen/Core>
+#include <opencv2/core.hpp>
+#include <vector>
+
+#include "auvnet/geometry/mesh.h"
+
+namespace auvnet::texture {
+
+struct TextureOptions {
+  int size = 1024;              // the image is size x size texels
+  int gutter = 4;               // rings of texels grown outwards from the covered ones first
+  double inpaint_radius = 2.0;  // cv::inpaint (Telea) radius for everything still empty
+};
+
+struct ChartTexture {
+  cv::Mat rgba;  // size x size CV_8UC4 RGBA, row 0 at the top (v = 1)
+  // size x size CV_32S: the face whose inside covers the texel centre, or whose border lies within
+  // one texel of it; -1 for texels filled by the gutter or inpainting.
+  cv::Mat face;
+};
+
+// The image of the faces of `chart`.
+//   mesh        the textured mesh (its own materials and UVs give the colours)
+//   UV, FUV     the faces' coordinates in their chart's image ([0, 1], v = 0 at the bottom)
+//   face_chart  #F chart of each face
+// Where faces overlap in UV space, the face farther from the origin (the shape's centre in the
+// normalised frame) wins: the outer skin of a car rather than the cabin behind it.
+ChartTexture chart_texture(const geometry::Mesh& mesh, const Eigen::MatrixXd& UV, const Eigen::MatrixXi& FUV,
+                           const Eigen::VectorXi& face_chart, int chart, const TextureOptions& options);
+
+}  // namespace auvnet::texture

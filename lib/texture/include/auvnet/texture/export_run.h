@@ -1,0 +1,40 @@
+#pragma once
+// auv-export: every shape of a dataset (the run's own by default) with the run's aligned UVs and
+// textures, written to OUT/NAME/ (export_files.h).
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "auvnet/texture/chart_texture.h"
+#include "auvnet/texture/export_files.h"
+
+namespace auvnet::texture {
+
+struct ExportOptions {
+  std::filesystem::path run;
+  std::filesystem::path dataset;  // empty: the run's
+  std::filesystem::path out;
+  std::vector<std::string> shapes;  // empty: all shapes of the dataset
+  TextureOptions texture;
+  ExportFrame frame = ExportFrame::normalised;
+  int threads = 0;  // LibTorch's intra-op threads; 0: leave as is
+};
+
+struct ExportedShapeReport {
+  std::string name;
+  long faces = 0, texture_coordinates = 0;
+  double load_seconds = 0, map_seconds = 0, write_seconds = 0;
+};
+
+struct ExportCallbacks {
+  std::function<void(const std::string&)> message;  // progress and warnings
+  std::function<void(const ExportedShapeReport&, size_t done, size_t total)> on_shape;
+};
+
+// Exports the shapes; a shape that fails is reported through `message` and the others still
+// exported. Returns the reports of the shapes written. Throws TextureError for a bad run,
+// dataset or shape name.
+std::vector<ExportedShapeReport> export_run(const ExportOptions& options, const ExportCallbacks& callbacks);
+
+}  // namespace auvnet::texture

@@ -1,0 +1,52 @@
+#include "auvnet/texture/aligned_shape.h"
+
+#include <thread>
+
+#include "auvnet/geometry/surface_point.h"
+#include "auvnet/texture/seams.h"
+
+namespace auvnet::texture {
+
+std::string chart_image_name(int chart) { return "chart-" + std::to_string(chart) + ".png"; }
+
+AlignedShape align_shape(const SurfaceMapper& mapper, const ChartFrames& frames, const geometry::VoxelGrid& voxels,
+                         const geometry::Mesh& mesh, const TextureOptions& options) {
+  // The masker decides each face by its centre and normal (as the reference does).
+  const Eigen::Index faces = mesh.F.rows();
+  Eigen::MatrixXd centres(faces, 3), normals(faces, 3);
+  const Eigen::Vector3d middle = Eigen::Vector3d::Constant(1.0 / 3.0);
+  for (Eigen::Index f = 0; f < faces; ++f) {
+    centres.row(f) = (mesh.V.row(mesh.F(f, 0)) + mesh.V.row(mesh.F(f, 1)) + mesh.V.row(mesh.F(f, 2))) / 3.0;
+    normals.row(f) = geometry::surface_normal(mesh, f, middle, geometry::face_normal(mesh, f)).transpose();
+  }
+  const Eigen::VectorXi face_chart = chart_of(mapper.map(voxels, centres, normals, Wanted::masks).masks);
+  const Eigen::MatrixXd vertex_uv = mapper.map(voxels, mesh.V, mesh.V, Wanted::uv).uv;
+  const ChartUvs uvs = split_seams(mesh.F, face_chart, vertex_uv, frames);
+
+  AlignedShape shape;
+  shape.charts.resize(frames.charts());
+  std::vector<std::thread> workers;
+  for (int k = 0; k < frames.charts(); ++k) {
+    workers.emplace_back([&, k] { shape.charts[k] = chart_texture(mesh, uvs.UV, uvs.FUV, face_chart, k, options); });
+  }
+  for (std::thread& worker : workers) worker.join();
+
+  geometry::Mesh& out = shape.mesh;
+  out.V = mesh.V;
+  out.F = mesh.F;
+  out.N = mesh.N;
+  out.FN = mesh.FN;
+  out.UV = uvs.UV;
+  out.FUV = uvs.FUV;
+  out.FM = face_chart;
+  for (int k = 0; k < frames.charts(); ++k) {
+    geometry::Material material;
+    material.name = "chart" + std::to_string(k);
+    material.texture = shape.charts[k].rgba;
+    material.texture_path = chart_image_name(k);
+    out.materials.push_back(material);
+  }
+  return shape;
+}
+
+}  // namespace auvnet::texture

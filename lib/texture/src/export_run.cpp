@@ -1,0 +1,67 @@
+#include "auvnet/texture/export_run.h"
+
+#include <algorithm>
+
+#include "auvnet/common/stopwatch.h"
+#include "auvnet/geometry/dataset.h"
+#include "auvnet/geometry/error.h"
+#include "auvnet/geometry/shape_mesh.h"
+#include "auvnet/texture/aligned_shape.h"
+#include "auvnet/texture/error.h"
+
+namespace fs = std::filesystem;
+
+namespace auvnet::texture {
+
+std::vector<ExportedShapeReport> export_run(const ExportOptions& options, const ExportCallbacks& callbacks) {
+  auto say = [&](const std::string& text) {
+    if (callbacks.message) callbacks.message(text);
+  };
+  const SurfaceMapper mapper(options.run, options.threads);
+  const fs::path dataset = options.dataset.empty() ? mapper.dataset() : options.dataset;
+  if (!fs::exists(chart_frames_file(options.run))) say("fitting the chart frames on " + mapper.dataset().string());
+  const ChartFrames frames = run_chart_frames(mapper, options.run);
+
+  std::vector<geometry::ManifestEntry> entries;
+  try {
+    entries = geometry::read_manifest(dataset);
+  } catch (const geometry::GeometryError& e) {
+    throw TextureError(e.what());
+  }
+  if (!options.shapes.empty()) {
+    std::vector<geometry::ManifestEntry> chosen;
+    for (const std::string& name : options.shapes) {
+      const auto it = std::find_if(entries.begin(), entries.end(), [&](const auto& e) { return e.name == name; });
+      if (it == entries.end()) throw TextureError(dataset.string() + ": has no shape named '" + name + "'");
+      chosen.push_back(*it);
+    }
+    entries = chosen;
+  }
+
+  std::vector<ExportedShapeReport> reports;
+  for (size_t i = 0; i < entries.size(); ++i) {
+    const geometry::ManifestEntry& entry = entries[i];
+    ExportedShapeReport report;
+    report.name = entry.name;
+    try {
+      Stopwatch clock;
+      const geometry::ShapeRecord record = geometry::read_shape(dataset / entry.file);
+      const geometry::Mesh mesh = geometry::load_shape_mesh(record, [&](const std::string& w) { say(entry.name + ": " + w); });
+      report.load_seconds = clock.lap();
+      const AlignedShape shape = align_shape(mapper, frames, record.voxels, mesh, options.texture);
+      report.map_seconds = clock.lap();
+      write_aligned_shape(options.out / entry.name, shape, options.frame, record.transform);
+      report.write_seconds = clock.lap();
+      report.faces = static_cast<long>(shape.mesh.F.rows());
+      report.texture_coordinates = static_cast<long>(shape.mesh.UV.rows());
+    } catch (const std::exception& e) {  // GeometryError, TextureError, LibTorch's c10::Error
+      say(entry.name + ": not exported: " + e.what());
+      continue;
+    }
+    reports.push_back(report);
+    if (callbacks.on_shape) callbacks.on_shape(report, i + 1, entries.size());
+  }
+  return reports;
+}
+
+}  // namespace auvnet::texture
