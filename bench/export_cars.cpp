@@ -65,7 +65,9 @@ std::vector<tex::ChartTexture> splat_charts(const geo::Mesh& original, const geo
       }
     }
     const cv::Mat filled = geo::grow_gutter(result[k].rgba, covered, cv::Mat(), options.gutter);
-    if (cv::countNonZero(filled) > 0) geo::inpaint_rgba(result[k].rgba, ~filled, options.inpaint_radius);
+    if (cv::countNonZero(filled) > 0) {
+      geo::inpaint_rgba(result[k].rgba, ~filled, options.inpaint_radius, options.inpaint_reduction);
+    }
   }
   return result;
 }
@@ -94,8 +96,8 @@ int main(int argc, char** argv) {
   std::vector<geo::ManifestEntry> entries = geo::read_manifest(dataset);
   if (static_cast<int>(entries.size()) > limit) entries.resize(limit);
 
-  std::printf("%-12s %8s %6s | %8s %8s %8s | %8s %8s | %7s %7s %7s | %7s\n", "shape", "faces", "uv/v", "export s",
-              "raster s", "splat s", "rast MAE", "splat MAE", "covered", "own", "alpha", "fill s");
+  std::printf("%-8s %7s %5s | %7s %7s %7s | %8s %8s %8s %8s | %6s %6s | %6s %6s\n", "shape", "faces", "uv/v",
+              "export", "raster", "splat", "own MAE", "splat", "all MAE", "splat", "cover", "own", "fill", "full");
   std::map<std::string, std::vector<double>> column;
   for (const geo::ManifestEntry& entry : entries) {
     const geo::ShapeRecord record = geo::read_shape(dataset / entry.file);
@@ -109,42 +111,52 @@ int main(int argc, char** argv) {
     tex::AlignedShape splatted = shape;
     splatted.charts = splat_charts(mesh, shape.mesh, frames.charts(), splat_points, options);
     const double splat_seconds = clock.lap();
-    // Hole filling alone (gutter and inpainting of the raster charts again), for its share.
-    for (const tex::ChartTexture& chart : shape.charts) {
-      cv::Mat rgba = chart.rgba.clone();
-      const cv::Mat filled = geo::grow_gutter(rgba, chart.face >= 0, cv::Mat(), options.gutter);
-      if (cv::countNonZero(filled) > 0) geo::inpaint_rgba(rgba, ~filled, options.inpaint_radius);
+    // Hole filling alone, on the raster charts again: as exported (Telea on the reduced image)
+    // and with Telea at full resolution.
+    double fill_seconds[2] = {0, 0};
+    for (int full = 0; full < 2; ++full) {
+      for (const tex::ChartTexture& chart : shape.charts) {
+        cv::Mat rgba = chart.rgba.clone();
+        const cv::Mat filled = geo::grow_gutter(rgba, chart.face >= 0, cv::Mat(), options.gutter);
+        if (cv::countNonZero(filled) > 0) {
+          geo::inpaint_rgba(rgba, ~filled, options.inpaint_radius, full ? 1 : options.inpaint_reduction);
+        }
+      }
+      fill_seconds[full] = clock.lap();
     }
-    const double fill_seconds = clock.lap();
 
     const tex::RoundTripError raster = tex::round_trip_error(mesh, shape, samples, 5);
     const tex::RoundTripError splat = tex::round_trip_error(mesh, splatted, samples, 5);
     const double uv_per_vertex = static_cast<double>(shape.mesh.UV.rows()) / static_cast<double>(mesh.V.rows());
-    std::printf("%-12s %8ld %6.2f | %8.2f %8.2f %8.2f | %8.2f %8.2f | %6.1f%% %6.1f%% %7.2f | %7.2f\n",
+    std::printf("%-8s %7ld %5.2f | %7.2f %7.2f %7.2f | %8.2f %8.2f %8.2f %8.2f | %5.1f%% %5.1f%% | %6.2f %6.2f\n",
                 entry.name.c_str(), static_cast<long>(mesh.F.rows()), uv_per_vertex, export_seconds, raster_seconds,
-                splat_seconds, rgb_mean(raster.covered), rgb_mean(splat.covered), 100 * raster.covered_share,
-                100 * raster.own_share, raster.covered[3], fill_seconds);
+                splat_seconds, rgb_mean(raster.own), rgb_mean(splat.own), rgb_mean(raster.all), rgb_mean(splat.all),
+                100 * raster.covered_share, 100 * raster.own_share, fill_seconds[0], fill_seconds[1]);
     std::fflush(stdout);
     column["export"].push_back(export_seconds);
     column["raster"].push_back(raster_seconds);
     column["splat"].push_back(splat_seconds);
     column["ratio"].push_back(splat_seconds / raster_seconds);
-    column["raster_mae"].push_back(rgb_mean(raster.covered));
-    column["splat_mae"].push_back(rgb_mean(splat.covered));
+    column["raster_own"].push_back(rgb_mean(raster.own));
+    column["splat_own"].push_back(rgb_mean(splat.own));
     column["raster_all"].push_back(rgb_mean(raster.all));
     column["splat_all"].push_back(rgb_mean(splat.all));
-    column["covered"].push_back(raster.covered_share);
-    column["fill"].push_back(fill_seconds / raster_seconds);
+    column["own_share"].push_back(raster.own_share);
+    column["fill"].push_back(fill_seconds[0]);
+    column["fill_full"].push_back(fill_seconds[1]);
+    column["fill_ratio"].push_back(fill_seconds[1] / fill_seconds[0]);
   }
   std::printf("\nmedians over %zu shapes at %d^2, %d splatted points:\n", entries.size(), options.size, splat_points);
   std::printf("  export %.2f s per shape (mapping, seams, %d chart images, one thread per chart)\n",
               median(column["export"]), frames.charts());
   std::printf("  resampling: raster %.2f s, splat %.2f s, splat/raster time %.2fx\n", median(column["raster"]),
               median(column["splat"]), median(column["ratio"]));
-  std::printf("  RGB mean abs error (0-255) on covered texels: raster %.2f, splat %.2f; on all points: raster %.2f, "
-              "splat %.2f\n", median(column["raster_mae"]), median(column["splat_mae"]), median(column["raster_all"]),
-              median(column["splat_all"]));
-  std::printf("  points on covered texels %.1f%%, hole filling %.0f%% of the raster time\n", 100 * median(column["covered"]),
-              100 * median(column["fill"]));
+  std::printf("  RGB mean abs error (0-255) where a point's texel is its own face's: raster %.2f, splat %.2f; at all "
+              "points: raster %.2f, splat %.2f\n", median(column["raster_own"]), median(column["splat_own"]),
+              median(column["raster_all"]), median(column["splat_all"]));
+  std::printf("  points whose texel their own face owns (no overlap): %.1f%%\n", 100 * median(column["own_share"]));
+  std::printf("  hole filling: %.2f s (Telea on the image reduced %dx), %.2f s at full resolution: %.1fx\n",
+              median(column["fill"]), options.inpaint_reduction, median(column["fill_full"]),
+              median(column["fill_ratio"]));
   return 0;
 }

@@ -34,6 +34,7 @@ add_executable(geometry_tests
   geometry/sample_test.cpp
   geometry/simplify_test.cpp
   geometry/test_meshes.cpp
+  geometry/texture_fill_test.cpp
   geometry/texture_lookup_test.cpp
   geometry/voxelize_test.cpp
 )

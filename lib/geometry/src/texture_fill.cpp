@@ -8,8 +8,10 @@
 
 namespace auvnet::geometry {
 
-void inpaint_rgba(cv::Mat& rgba, const cv::Mat& mask, double radius) {
-  if (cv::countNonZero(mask) == 0) return;
+namespace {
+
+// Telea at full resolution, colour and alpha separately (cv::inpaint takes 1 or 3 channels).
+void inpaint_full(cv::Mat& rgba, const cv::Mat& mask, double radius) {
   cv::Mat rgb, alpha;
   cv::cvtColor(rgba, rgb, cv::COLOR_RGBA2RGB);
   cv::extractChannel(rgba, alpha, 3);
@@ -19,6 +21,31 @@ void inpaint_rgba(cv::Mat& rgba, const cv::Mat& mask, double radius) {
   cv::split(rgb, channels);
   channels[3] = alpha;
   cv::merge(channels, 4, rgba);
+}
+
+}  // namespace
+
+void inpaint_rgba(cv::Mat& rgba, const cv::Mat& mask, double radius, int reduction) {
+  if (cv::countNonZero(mask) == 0) return;
+  if (reduction <= 1) return inpaint_full(rgba, mask, radius);
+  // Each reduced texel is the mean of the known texels of its block (area averages of colour x
+  // known and of known); blocks without any are what Telea fills.
+  const cv::Size reduced((rgba.cols + reduction - 1) / reduction, (rgba.rows + reduction - 1) / reduction);
+  cv::Mat known, colour, known4, weight, sum;
+  cv::Mat(mask == 0).convertTo(known, CV_32F, 1.0 / 255.0);
+  rgba.convertTo(colour, CV_32FC4);
+  cv::merge(std::vector<cv::Mat>(4, known), known4);
+  cv::resize(colour.mul(known4), sum, reduced, 0, 0, cv::INTER_AREA);
+  cv::resize(known4, weight, reduced, 0, 0, cv::INTER_AREA);
+  cv::Mat mean, small;
+  cv::divide(sum, weight, mean);  // 0 where a block has no known texel
+  mean.convertTo(small, CV_8UC4);
+  cv::Mat weight1;
+  cv::extractChannel(weight, weight1, 0);
+  inpaint_full(small, weight1 == 0, radius);
+  cv::Mat up;
+  cv::resize(small, up, rgba.size(), 0, 0, cv::INTER_LINEAR);
+  up.copyTo(rgba, mask);
 }
 
 cv::Mat grow_gutter(cv::Mat& rgba, const cv::Mat& filled_in, const cv::Mat& keep, int steps) {

@@ -32,7 +32,7 @@ ChartTexture chart_texture(const geometry::Mesh& mesh, const Eigen::MatrixXd& UV
   }
   // The gutter gives border texels their neighbours' exact colours; Telea fills what is left.
   const cv::Mat filled = geometry::grow_gutter(result.rgba, covered, cv::Mat(), options.gutter);
-  if (cv::countNonZero(filled) > 0) geometry::inpaint_rgba(result.rgba, ~filled, options.inpaint_radius);
+  if (cv::countNonZero(filled) > 0) geometry::inpaint_rgba(result.rgba, ~filled, options.inpaint_radius, options.inpaint_reduction);
   return result;
 }
 

@@ -7,9 +7,11 @@
 namespace auvnet::geometry {
 
 // Telea inpainting (cv::inpaint) of the texels where `mask` (CV_8UC1) is non-zero, colour and
-// alpha separately (cv::inpaint takes 1 or 3 channels).
+// alpha separately. With `reduction` > 1 Telea runs on the image reduced by that factor (each
+// reduced texel the mean of its known texels) and the masked texels take its bilinear
+// enlargement: for wide empty areas, where full resolution buys nothing and costs reduction^2.
 //   rgba  CV_8UC4, changed in place
-void inpaint_rgba(cv::Mat& rgba, const cv::Mat& mask, double radius);
+void inpaint_rgba(cv::Mat& rgba, const cv::Mat& mask, double radius, int reduction = 1);
 
 // Grows the colours of `filled` texels (CV_8UC1 non-zero) outwards, one ring per step, each new
 // texel the mean of its filled 8-neighbours; texels in `keep` (CV_8UC1 non-zero, may be empty)

@@ -14,7 +14,8 @@ namespace auvnet::texture {
 struct TextureOptions {
   int size = 1024;              // the image is size x size texels
   int gutter = 4;               // rings of texels grown outwards from the covered ones first
-  double inpaint_radius = 2.0;  // cv::inpaint (Telea) radius for everything still empty
+  double inpaint_radius = 2.0;  // cv::inpaint (Telea) radius for everything still empty ...
+  int inpaint_reduction = 4;    // ... run on the image reduced by this factor (texture_fill.h)
 };
 
 struct ChartTexture {
