@@ -64,11 +64,12 @@ add_test(NAME installed_package_links_into_a_consumer
 
 # The learner's files (presets, datasets, run folders): needs the geometry layer too.
 add_executable(learn_io_tests
+  learn/fit_new_shapes_test.cpp
   learn/fit_test.cpp
   learn/preset_file_test.cpp
   geometry/test_meshes.cpp
 )
-target_include_directories(learn_io_tests PRIVATE geometry)
+target_include_directories(learn_io_tests PRIVATE geometry learn)
 target_compile_definitions(learn_io_tests PRIVATE
   AUVNET_SHARED_DATA_DIR="${AUVNET_SHARED_DATA_DIR}" AUVNET_SOURCE_CONFIG_DIR="${AUVNET_SOURCE_CONFIG_DIR}")
 target_link_libraries(learn_io_tests PRIVATE auvnet::learn_io auvnet::geometry opencv_core GTest::gtest GTest::gtest_main)

@@ -4,12 +4,14 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "auvnet/geometry/atomic_file.h"
 #include "auvnet/geometry/export.h"
+#include "auvnet/texture/new_shapes.h"
 #include "auvnet/texture/render.h"
 #include "auvnet/texture/transfer.h"
 
@@ -48,35 +50,64 @@ cv::Mat render_sheet(const fs::path& exports, const std::vector<std::string>& ge
   return texture::contact_sheet(rows, geometries, textures);
 }
 
+// The hybrids of `geometries` x `textures` into OUT/transfer.{obj,glb,png}.
+void write_transfer(const fs::path& exports, const std::vector<std::string>& geometries,
+                    const std::vector<std::string>& textures, const fs::path& out, int cell) {
+  fs::create_directories(out);
+  const auvnet::geometry::Mesh hybrids = texture::transfer_grid(exports, geometries, textures);
+  auvnet::geometry::write_obj(out / "transfer.obj", hybrids);
+  auvnet::geometry::write_glb(out / "transfer.glb", hybrids);
+  std::vector<unsigned char> png;
+  cv::imencode(".png", render_sheet(exports, geometries, textures, cell), png);
+  auvnet::geometry::write_text_atomically(out / "transfer.png", std::string(png.begin(), png.end()));
+  spdlog::info("{} x {} hybrids: {}", geometries.size(), textures.size(), (out / "transfer.{obj,glb,png}").string());
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"Texture transfer: every exported geometry given every chosen shape's aligned texture. Writes "
+  CLI::App app{"Texture transfer: exported geometries given chosen shapes' aligned textures. Writes "
                "OUT/transfer.obj (+ .mtl, PNGs) and OUT/transfer.glb with the hybrids in a grid (row: geometry, "
-               "column: texture), and OUT/transfer.png, a rendered sheet of them."};
+               "column: texture), and OUT/transfer.png, a rendered sheet of them. With --fit, new meshes are "
+               "first fitted to a run and exported (OUT/dataset, OUT/fit, EXPORTS/NAME) and are the geometries."};
   fs::path exports, out;
   std::vector<std::string> geometries, textures;
   size_t grid = 0;
   int cell = 320;
-  app.add_option("--exports", exports, "Folder written by auv-export")->required()->check(CLI::ExistingDirectory);
+  texture::NewShapesOptions fitting;
+  app.add_option("--exports", exports, "Folder written by auv-export")->required();
   app.add_option("--geometry", geometries, "Shapes whose geometry is used (names)")->delimiter(',');
   app.add_option("--texture", textures, "Shapes whose textures are used (names)")->delimiter(',');
   app.add_option("--grid", grid, "Instead: the first N exported shapes, each with every one's texture");
   app.add_option("--out", out, "Output folder")->required();
   app.add_option("--cell", cell, "Width in pixels of one rendered hybrid")->capture_default_str();
+  app.add_option("--fit", fitting.meshes, "New meshes to fit to --run first")->check(CLI::ExistingFile);
+  app.add_option("--run", fitting.run, "With --fit: the trained run (auv-fit --out; only read)");
+  app.add_option("--epochs", fitting.epochs, "With --fit: epochs of the run's last stage")->capture_default_str();
+  app.add_option("--copies", fitting.copies, "With --fit: copies of each new mesh per epoch (0: as many as the run's "
+                                             "shapes together)")->capture_default_str();
+  app.add_option("--size", fitting.texture.size, "With --fit: chart image size")->capture_default_str();
+  app.add_option("--threads", fitting.threads, "With --fit: CPU threads for LibTorch (0: all)");
+  app.add_option("--seed", fitting.seed, "With --fit: seed of the fit")->capture_default_str();
   CLI11_PARSE(app, argc, argv);
   spdlog::set_pattern("%^%l%$: %v");
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);
   try {
+    if (!fitting.meshes.empty()) {
+      if (fitting.run.empty()) throw std::runtime_error("--fit needs the --run to fit to");
+      fitting.out = out;
+      fitting.exports = exports;
+      const texture::NewShapesReport report =
+          texture::fit_new_shapes(fitting, [](const std::string& line) { std::printf("%s\n", line.c_str()); });
+      std::printf("fitted %zu new shapes (%s): preprocess %.1f s, fit %.1f s, export %.1f s\n", report.names.size(),
+                  report.textured ? "textured" : "untextured, no colour loss", report.preprocess_seconds,
+                  report.fit_seconds, report.export_seconds);
+      geometries = report.names;
+      if (textures.empty()) return 0;
+    }
     if (grid > 0) geometries = textures = first_exported(exports, grid);
     if (geometries.empty() || textures.empty()) throw std::runtime_error("name --geometry and --texture, or --grid N");
-    fs::create_directories(out);
-    const auvnet::geometry::Mesh hybrids = texture::transfer_grid(exports, geometries, textures);
-    auvnet::geometry::write_obj(out / "transfer.obj", hybrids);
-    auvnet::geometry::write_glb(out / "transfer.glb", hybrids);
-    std::vector<unsigned char> png;
-    cv::imencode(".png", render_sheet(exports, geometries, textures, cell), png);
-    auvnet::geometry::write_text_atomically(out / "transfer.png", std::string(png.begin(), png.end()));
-    spdlog::info("{} x {} hybrids: {}", geometries.size(), textures.size(), (out / "transfer.{obj,glb,png}").string());
+    write_transfer(exports, geometries, textures, out, cell);
     return 0;
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());

@@ -35,8 +35,10 @@ if(NOT AUVNET_LEARN_ONLY)
   find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
   add_library(auvnet_learn_io SHARED
     io/src/fit.cpp
+    io/src/fit_new_shapes.cpp
     io/src/preset_file.cpp
     io/src/preview.cpp
+    io/src/run_training.cpp
     io/src/text_file.cpp
     io/src/trained_model.cpp
     io/src/training_set_file.cpp

@@ -161,3 +161,20 @@ TEST(PreprocessBatch, RealCarsInTheShapenetCarFrame) {
     EXPECT_GT(up / top, 0.5f) << r.source.name;
   }
 }
+
+TEST(PreprocessSettings, ReadBackWhatTheyWrite) {
+  namespace geometry = auvnet::geometry;
+  geometry::PreprocessSettings s;
+  s.source = geometry::make_frame("+z", "+y");
+  s.points = 1234;
+  s.voxel_resolution = 32;
+  s.neighbour_radius = 0.03f;
+  s.neighbours_per_point = 7;
+  s.seed = 42;
+  s.prior = "shapenet-cars";
+  s.texture = "skin.png";
+  s.simplify_faces = 5000;
+  const geometry::PreprocessSettings back = geometry::PreprocessSettings::from_json(s.to_json());
+  EXPECT_EQ(back.to_json(), s.to_json());
+  EXPECT_THROW(geometry::PreprocessSettings::from_json("{\"points\": 3}"), geometry::GeometryError);
+}

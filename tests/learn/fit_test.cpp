@@ -7,39 +7,13 @@
 #include "auvnet/geometry/preprocess_batch.h"
 #include "auvnet/learn/error.h"
 #include "test_meshes.h"
+#include "tiny_preset.h"
 
 namespace learn = auvnet::learn;
 namespace geo = auvnet::geometry;
 namespace fs = std::filesystem;
 
 namespace {
-
-// A tiny model and two epochs, so a whole run takes a second or two.
-const char* kTinyPreset = R"(
-[dataset]
-up = "+y"
-front = "+x"
-prior = "shapenet-cars"
-[model]
-voxel_resolution = 16
-encoder_channels = [4, 8]
-encoder_features = 16
-shape_code = 8
-uv_mapper_width = 32
-masker_width = 16
-generators = [{ width = 32, bases = 8 }, { width = 16, bases = 4 }]
-[training]
-learning_rate = 1e-3
-points_per_step = 512
-smoothness_anchors = 64
-checkpoint_every = 1
-[[stages]]
-epochs = 1
-weights = { color = 1, normal = 0.1, xyz = 10, smooth = 10, prior = 1 }
-[[stages]]
-epochs = 1
-weights = { color = 1, normal = 0.1, xyz = 1, smooth = 10, prior = 0 }
-)";
 
 int lines(const fs::path& file) {
   std::ifstream in(file);
@@ -59,7 +33,7 @@ TEST(Fit, WritesARunAndResumesIt) {
   settings.voxel_resolution = 16;
   settings.prior = "shapenet-cars";
   geo::preprocess_batch(geo::find_shapes(dir / "in"), dir / "data", settings, 1, {});
-  auvnet::test::write_file(dir / "tiny.toml", kTinyPreset);
+  auvnet::test::write_file(dir / "tiny.toml", auvnet::test::kTinyPreset);
 
   learn::FitOptions options;
   options.dataset = dir / "data";
@@ -73,7 +47,7 @@ TEST(Fit, WritesARunAndResumesIt) {
   EXPECT_TRUE(fs::exists(learn::checkpoint_file(options.run)));
   EXPECT_EQ(lines(options.run / "losses.jsonl"), 1);
   EXPECT_TRUE(fs::exists(options.run / "previews/epoch-0001-chart-1.png"));
-  EXPECT_EQ(auvnet::test::read_file(learn::preset_copy(options.run)), kTinyPreset);
+  EXPECT_EQ(auvnet::test::read_file(learn::preset_copy(options.run)), auvnet::test::kTinyPreset);
 
   // A new run into a folder that holds one is refused, and the run is left as it was.
   EXPECT_THROW(learn::fit(options, {}), learn::LearnError);

@@ -92,3 +92,82 @@ TEST(Trainer, ACheckpointOfOtherShapesIsRefused) {
   EXPECT_THROW(other.load(scratch("absent.pt")), learn::LearnError);
   std::filesystem::remove(file);
 }
+
+namespace {
+
+// Copies of every parameter, to compare bit for bit after training.
+std::vector<torch::Tensor> snapshot(const std::vector<torch::Tensor>& parameters) {
+  std::vector<torch::Tensor> copies;
+  for (const torch::Tensor& p : parameters) copies.push_back(p.detach().clone());
+  return copies;
+}
+
+bool bit_identical(const std::vector<torch::Tensor>& a, const std::vector<torch::Tensor>& b) {
+  if (a.size() != b.size()) return false;
+  for (size_t i = 0; i < a.size(); ++i) {
+    if (!torch::equal(a[i], b[i])) return false;
+  }
+  return true;
+}
+
+std::vector<torch::Tensor> generator_parameters(learn::AuvNet& model) {
+  std::vector<torch::Tensor> all;
+  for (learn::BasisGenerator& g : model->generators) {
+    for (const torch::Tensor& p : g->parameters()) all.push_back(p);
+  }
+  return all;
+}
+
+}  // namespace
+
+TEST(Trainer, FrozenGeneratorsStayBitIdenticalWhileTheRestLearns) {
+  learn::TrainingOptions options = fast_options();
+  options.freeze_generators = true;
+  learn::Trainer trainer(auvnet::test::tiny_model(16), options, {{{2, {1, 0.5, 10, 10, 1}, -1}}}, two_shapes(),
+                         torch::kCPU);
+  const auto generators = snapshot(generator_parameters(trainer.model()));
+  const auto uv_mapper = snapshot(trainer.model()->uv_mapper->parameters());
+  ASSERT_TRUE(trainer.train({}));
+  EXPECT_TRUE(bit_identical(generators, snapshot(generator_parameters(trainer.model()))));
+  EXPECT_FALSE(bit_identical(uv_mapper, snapshot(trainer.model()->uv_mapper->parameters())));
+}
+
+TEST(Trainer, AnUntexturedShapeLearnsNothingFromItsColours) {
+  torch::set_num_threads(1);
+  // Two copies of one shape with different colours: untextured, their steps must be identical.
+  learn::TrainingShape a = auvnet::test::ellipsoid("a", 800, {0.45f, 0.3f, 0.4f}, 16, 1), b = a;
+  b.colors = torch::rand_like(a.colors);
+  a.textured = b.textured = false;
+  const learn::LossWeights weights{1, 0.5, 10, 10, 1};
+  learn::Trainer first(auvnet::test::tiny_model(16), fast_options(), {{{1, weights, -1}}}, {a}, torch::kCPU);
+  learn::Trainer second(auvnet::test::tiny_model(16), fast_options(), {{{1, weights, -1}}}, {b}, torch::kCPU);
+  for (int s = 0; s < 3; ++s) {
+    first.step(first.shapes()[0], weights, static_cast<std::uint64_t>(s));
+    second.step(second.shapes()[0], weights, static_cast<std::uint64_t>(s));
+  }
+  EXPECT_TRUE(bit_identical(snapshot(first.model()->parameters()), snapshot(second.model()->parameters())));
+  // Textured, the same two differ after one step: the test can fail.
+  a.textured = b.textured = true;
+  learn::Trainer third(auvnet::test::tiny_model(16), fast_options(), {{{1, weights, -1}}}, {a}, torch::kCPU);
+  learn::Trainer fourth(auvnet::test::tiny_model(16), fast_options(), {{{1, weights, -1}}}, {b}, torch::kCPU);
+  third.step(third.shapes()[0], weights, 0);
+  fourth.step(fourth.shapes()[0], weights, 0);
+  EXPECT_FALSE(bit_identical(snapshot(third.model()->parameters()), snapshot(fourth.model()->parameters())));
+}
+
+TEST(Trainer, StartsFromAnotherRunsModel) {
+  const learn::Schedule schedule{{{1, {1, 0.5, 10, 10, 1}, -1}}};
+  learn::Trainer source(auvnet::test::tiny_model(16), fast_options(), schedule, two_shapes(), torch::kCPU);
+  ASSERT_TRUE(source.train({}));
+  const auto file = scratch("start.pt");
+  source.save(file);
+  learn::TrainingOptions other = fast_options();
+  other.seed = 99;  // another initialisation, other shapes: only the parameters are taken
+  other.freeze_generators = true;
+  learn::Trainer target(auvnet::test::tiny_model(16), other, schedule, {two_shapes()[0]}, torch::kCPU);
+  target.load_model(file);
+  EXPECT_TRUE(bit_identical(snapshot(source.model()->parameters()), snapshot(target.model()->parameters())));
+  EXPECT_FALSE(target.model()->generators[0]->parameters()[0].requires_grad());
+  EXPECT_THROW(target.load_model(scratch("absent.pt")), learn::LearnError);
+  std::filesystem::remove(file);
+}

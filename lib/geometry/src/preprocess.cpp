@@ -30,6 +30,26 @@ std::string PreprocessSettings::to_json() const {
   return json.dump();
 }
 
+PreprocessSettings PreprocessSettings::from_json(const std::string& text) {
+  PreprocessSettings s;
+  try {
+    const nlohmann::json json = nlohmann::json::parse(text);
+    s.source = make_frame(json.at("source_up").get<std::string>(), json.at("source_front").get<std::string>());
+    s.target = make_frame(json.at("up").get<std::string>(), json.at("front").get<std::string>());
+    s.points = json.at("points").get<int>();
+    s.voxel_resolution = json.at("voxel_resolution").get<int>();
+    s.neighbour_radius = json.at("neighbour_radius").get<float>();
+    s.neighbours_per_point = json.at("neighbours_per_point").get<int>();
+    s.seed = json.at("seed").get<std::uint64_t>();
+    s.prior = json.at("prior").get<std::string>();
+    s.texture = json.at("texture").get<std::string>();
+    s.simplify_faces = json.at("simplify_faces").get<int>();
+  } catch (const nlohmann::json::exception& e) {
+    throw GeometryError(std::string("not a record of preprocessing settings (") + e.what() + ")");
+  }
+  return s;
+}
+
 StageTimes preprocess_shape(const ShapeSource& source, const std::filesystem::path& dataset,
                             const PreprocessSettings& settings,
                             const std::function<void(const std::string&)>& warn) {

@@ -22,6 +22,12 @@ std::uint64_t step_seed(std::uint64_t seed, int epoch, int step) {
   return derive_seed(seed, "step " + std::to_string(epoch) + "/" + std::to_string(step));
 }
 
+// An untextured shape's colours are not its own: it learns from the other terms only.
+LossWeights weights_for(const TrainingShape& shape, LossWeights weights) {
+  if (!shape.textured) weights.color = 0.0;
+  return weights;
+}
+
 }  // namespace
 
 Trainer::Trainer(const ModelOptions& model, const TrainingOptions& options, Schedule schedule,
@@ -33,10 +39,20 @@ Trainer::Trainer(const ModelOptions& model, const TrainingOptions& options, Sche
   torch::manual_seed(options.seed);
   model_ = AuvNet(model);
   model_->to(device);
-  optimizer_ = std::make_unique<torch::optim::Adam>(model_->parameters(), torch::optim::AdamOptions(options.learning_rate));
+  if (options.freeze_generators) {
+    for (BasisGenerator& generator : model_->generators) {
+      for (torch::Tensor& p : generator->parameters()) p.requires_grad_(false);
+    }
+  }
+  std::vector<torch::Tensor> trained;
+  for (const torch::Tensor& p : model_->parameters()) {
+    if (p.requires_grad()) trained.push_back(p);
+  }
+  optimizer_ = std::make_unique<torch::optim::Adam>(trained, torch::optim::AdamOptions(options.learning_rate));
 }
 
-LossTerms Trainer::step(const TrainingShape& shape, const LossWeights& weights, std::uint64_t seed) {
+LossTerms Trainer::step(const TrainingShape& shape, const LossWeights& schedule_weights, std::uint64_t seed) {
+  const LossWeights weights = weights_for(shape, schedule_weights);
   const Batch batch = sample_batch(shape, options_.batch, seed);
   const BatchTargets truth = BatchTargets::gather(shape, batch);
   optimizer_->zero_grad();
@@ -80,9 +96,11 @@ bool Trainer::train(const TrainCallbacks& callbacks) {
     while (step_ < steps) {
       if (callbacks.should_stop && callbacks.should_stop()) return false;
       const Stopwatch clock;
-      const LossTerms t = step(shapes_[order[static_cast<size_t>(step_)]], weights, step_seed(options_.seed, epoch_, step_));
+      const TrainingShape& shape = shapes_[order[static_cast<size_t>(step_)]];
+      const LossTerms t = step(shape, weights, step_seed(options_.seed, epoch_, step_));
       const double seconds = clock.elapsed();
-      const torch::Tensor values = torch::stack({t.color, t.normal, t.xyz, t.smooth, t.prior, t.total(weights)});
+      const torch::Tensor values =
+          torch::stack({t.color, t.normal, t.xyz, t.smooth, t.prior, t.total(weights_for(shape, weights))});
       sums_.slice(0, 0, 6) += values.detach().to(torch::kCPU, torch::kFloat64);
       sums_[6] += seconds;
       ++step_;
@@ -156,6 +174,19 @@ std::map<std::string, std::string> Trainer::load(const fs::path& file) {
     metadata[key] = value.toStringRef();
   }
   return metadata;
+}
+
+void Trainer::load_model(const fs::path& file) {
+  if (!fs::is_regular_file(file)) throw LearnError(file.string() + ": no checkpoint");
+  torch::serialize::InputArchive archive, model_archive;
+  try {
+    archive.load_from(file.string(), device_);
+    archive.read("model", model_archive);
+    model_->load(model_archive);
+  } catch (const c10::Error& e) {
+    throw LearnError(file.string() + ": holds no model of these options (" + e.what_without_backtrace() + ")");
+  }
+  // load() replaces the parameters' values in place; the frozen ones stay frozen.
 }
 
 }  // namespace auvnet::learn

@@ -5,8 +5,8 @@
 
 #include "auvnet/learn/error.h"
 #include "auvnet/learn/io/preset_file.h"
-#include "auvnet/learn/io/preview.h"
 #include "auvnet/learn/io/training_set_file.h"
+#include "run_training.h"
 #include "text_file.h"
 
 namespace fs = std::filesystem;
@@ -66,14 +66,6 @@ void trim_log(const fs::path& log, int epochs_done) {
   write_text(log, kept);
 }
 
-void append_log(const fs::path& log, const EpochReport& r) {
-  const json line = {{"epoch", r.epoch}, {"stage", r.stage + 1}, {"color", r.color}, {"normal", r.normal},
-                     {"xyz", r.xyz}, {"smooth", r.smooth}, {"prior", r.prior}, {"total", r.total},
-                     {"weights", {r.weights.color, r.weights.normal, r.weights.xyz, r.weights.smooth, r.weights.prior}},
-                     {"seconds", r.seconds}};
-  std::ofstream(log, std::ios::app) << line.dump() << "\n";
-}
-
 }  // namespace
 
 FitResult fit(const FitOptions& o, const FitCallbacks& callbacks) {
@@ -105,27 +97,10 @@ FitResult fit(const FitOptions& o, const FitCallbacks& callbacks) {
     trim_log(log, trainer.epoch());
     say("resuming at epoch " + std::to_string(trainer.epoch() + 1) + ", step " + std::to_string(trainer.step_in_epoch()));
   }
-  const std::vector<TrainingShape> shown(trainer.shapes().begin(),
-                                         trainer.shapes().begin() + std::min<size_t>(static_cast<size_t>(o.preview_shapes), trainer.shapes().size()));
-  const int epochs = trainer.schedule().total_epochs();
-  say(std::to_string(trainer.shapes().size()) + " shapes, " + std::to_string(epochs) + " epochs, preset " + preset.name);
-
-  // The checkpoint carries the preset too, so it is complete on its own.
-  auto checkpoint = [&] { trainer.save(checkpoint_file(o.run), {{"preset", preset.text}, {"preset_name", preset.name}}); };
-  TrainCallbacks loop;
-  loop.should_stop = callbacks.should_stop;
-  loop.on_step = [&](int step, int steps) {
-    if (callbacks.on_step) callbacks.on_step(trainer.epoch(), epochs, step, steps);
-  };
-  loop.on_epoch = [&](const EpochReport& report) {
-    append_log(log, report);
-    write_previews(trainer.model(), shown, o.run / "previews", report.epoch + 1);
-    if ((report.epoch + 1) % training.checkpoint_every == 0) checkpoint();
-    if (callbacks.on_epoch) callbacks.on_epoch(report);
-  };
-  const bool finished = trainer.train(loop);
-  checkpoint();
-  return finished ? FitResult::finished : FitResult::stopped;
+  say(std::to_string(trainer.shapes().size()) + " shapes, " + std::to_string(trainer.schedule().total_epochs()) +
+      " epochs, preset " + preset.name);
+  const size_t shown = std::min<size_t>(static_cast<size_t>(std::max(0, o.preview_shapes)), trainer.shapes().size());
+  return train_run(trainer, preset, o.run, {trainer.shapes().begin(), trainer.shapes().begin() + shown}, callbacks);
 }
 
 }  // namespace auvnet::learn

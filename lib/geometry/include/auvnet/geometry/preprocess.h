@@ -26,6 +26,9 @@ struct PreprocessSettings {
   // Everything that changes a shape's file, as JSON; stored in each file so a re-run with other
   // settings redoes the shape instead of keeping a stale one. Throws GeometryError when invalid.
   std::string to_json() const;
+  // The settings to_json wrote (a dataset's shapes store them): to preprocess a new shape like
+  // the dataset's. Throws GeometryError when the text is not such a record.
+  static PreprocessSettings from_json(const std::string& text);
 };
 
 // Seconds spent in each stage of one shape.

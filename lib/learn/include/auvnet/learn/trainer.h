@@ -21,6 +21,8 @@ struct TrainingOptions {
   BatchOptions batch;
   int checkpoint_every = 5;  // epochs
   std::uint64_t seed = 0;
+  // Keep the basis generators as they are (fitting new shapes to a trained run's texture basis).
+  bool freeze_generators = false;
 };
 
 // Means over one epoch's steps of the unweighted terms, and of the weighted total.
@@ -45,7 +47,8 @@ class Trainer {
   Trainer(const ModelOptions& model, const TrainingOptions& options, Schedule schedule,
           std::vector<TrainingShape> shapes, torch::Device device);
 
-  // One Adam step on one shape; returns the terms (before the step).
+  // One Adam step on one shape (without the colour term when it is untextured); returns the
+  // terms (before the step).
   LossTerms step(const TrainingShape& shape, const LossWeights& weights, std::uint64_t seed);
 
   // Trains from the current position until the schedule ends (returns true) or should_stop says so
@@ -57,6 +60,9 @@ class Trainer {
   // Restores what save() wrote; returns its metadata. Throws LearnError naming the file when it
   // cannot be read or was made for other shapes.
   std::map<std::string, std::string> load(const std::filesystem::path& file);
+  // Takes only the model parameters of a checkpoint written by save(), from any run of the same
+  // model options (the starting point of a fit of new shapes). Throws LearnError naming the file.
+  void load_model(const std::filesystem::path& file);
 
   int epoch() const { return epoch_; }                  // the next epoch to train (0-based)
   int step_in_epoch() const { return step_; }

@@ -16,6 +16,8 @@ struct TrainingShape {
   torch::Tensor neighbour_counts;  // [P] float: how many points lie within sigma in all
   torch::Tensor prior_masks;       // [P, charts] float, or undefined when the dataset has no prior
   torch::Tensor prior_uv;          // [P, 2] float, or undefined
+  bool textured = true;            // false: the colours are not the shape's own (an untextured
+                                   // mesh), so the trainer drops the colour loss for it
 
   int64_t size() const { return points.size(0); }
   // Everything but the neighbour lists moved to `device`.

@@ -1,0 +1,45 @@
+#include "run_training.h"
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "auvnet/learn/io/preview.h"
+
+namespace fs = std::filesystem;
+
+namespace auvnet::learn {
+
+namespace {
+
+void append_log(const fs::path& log, const EpochReport& r) {
+  const nlohmann::json line = {
+      {"epoch", r.epoch}, {"stage", r.stage + 1}, {"color", r.color}, {"normal", r.normal}, {"xyz", r.xyz},
+      {"smooth", r.smooth}, {"prior", r.prior}, {"total", r.total},
+      {"weights", {r.weights.color, r.weights.normal, r.weights.xyz, r.weights.smooth, r.weights.prior}},
+      {"seconds", r.seconds}};
+  std::ofstream(log, std::ios::app) << line.dump() << "\n";
+}
+
+}  // namespace
+
+FitResult train_run(Trainer& trainer, const LearnPreset& preset, const fs::path& run,
+                    const std::vector<TrainingShape>& shown, const FitCallbacks& callbacks) {
+  const int epochs = trainer.schedule().total_epochs();
+  auto checkpoint = [&] { trainer.save(checkpoint_file(run), {{"preset", preset.text}, {"preset_name", preset.name}}); };
+  TrainCallbacks loop;
+  loop.should_stop = callbacks.should_stop;
+  loop.on_step = [&](int step, int steps) {
+    if (callbacks.on_step) callbacks.on_step(trainer.epoch(), epochs, step, steps);
+  };
+  loop.on_epoch = [&](const EpochReport& report) {
+    append_log(run / "losses.jsonl", report);
+    if (!shown.empty()) write_previews(trainer.model(), shown, run / "previews", report.epoch + 1);
+    if ((report.epoch + 1) % trainer.options().checkpoint_every == 0) checkpoint();
+    if (callbacks.on_epoch) callbacks.on_epoch(report);
+  };
+  const bool finished = trainer.train(loop);
+  checkpoint();
+  return finished ? FitResult::finished : FitResult::stopped;
+}
+
+}  // namespace auvnet::learn
