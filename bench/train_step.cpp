@@ -2,7 +2,11 @@
 // UV mapper 1024 wide, generators 1024/64 and 128/16, masker 512, z 256, 64^3 voxels, all five
 // losses, an Adam step). Needs only LibTorch, so it also runs on a CUDA machine built with
 // AUVNET_LEARN_ONLY.
-//   train_step [--device cpu|cuda] [--threads T] [--steps S] [--warmup W]
+//   train_step [--device cpu|cuda] [--threads T] [--steps S] [--warmup W] [--precision fp32|bf16|fp16]
+//              [--trace FILE]   (one more step under the autograd profiler, as a Chrome trace)
+// Also prints the process's peak resident memory (getrusage), the step's working set.
+#include <sys/resource.h>
+#include <torch/csrc/autograd/profiler_legacy.h>
 #include <torch/torch.h>
 
 #include <algorithm>
@@ -65,12 +69,15 @@ double median(std::vector<double> v) {
 
 int main(int argc, char** argv) {
   std::string device = "cpu";
+  std::string precision = "fp32", trace;
   int threads = 0, steps = 10, warmup = 2;
   for (int i = 1; i + 1 < argc; i += 2) {
     if (!std::strcmp(argv[i], "--device")) device = argv[i + 1];
     else if (!std::strcmp(argv[i], "--threads")) threads = std::stoi(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--steps")) steps = std::stoi(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--warmup")) warmup = std::stoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--precision")) precision = argv[i + 1];
+    else if (!std::strcmp(argv[i], "--trace")) trace = argv[i + 1];
     else {
       std::fprintf(stderr, "unknown option %s\n", argv[i]);
       return 2;
@@ -79,18 +86,27 @@ int main(int argc, char** argv) {
   if (threads > 0) torch::set_num_threads(threads);
   const learn::ModelOptions model;  // the reference sizes are the defaults
   learn::TrainingOptions options;   // N = 16384, M = 2048
+  options.precision = learn::parse_precision(precision);
   const learn::Schedule schedule{{{1, {1, 0.1, 10, 10, 1}, -1}}};
   learn::Trainer trainer(model, options, schedule, {grid_sphere(256, 128, model.voxel_resolution)}, torch::Device(device));
-  std::printf("device %s, %d threads, N = %d points, M = %d anchors x %d neighbours\n", device.c_str(),
-              torch::get_num_threads(), options.batch.points, options.batch.anchors, options.batch.neighbours_per_anchor);
+  std::printf("device %s, %d threads, precision %s, N = %d points, M = %d anchors x %d neighbours\n", device.c_str(),
+              torch::get_num_threads(), precision.c_str(), options.batch.points, options.batch.anchors, options.batch.neighbours_per_anchor);
   std::vector<double> seconds;
+  double last_loss = 0;
   for (int s = 0; s < warmup + steps; ++s) {
     const auvnet::Stopwatch clock;
     const learn::LossTerms t = trainer.step(trainer.shapes()[0], schedule.stages[0].weights, static_cast<std::uint64_t>(s));
-    (void)t.total(schedule.stages[0].weights).item<double>();  // waits for the device
+    last_loss = t.total(schedule.stages[0].weights).item<double>();  // waits for the device
     if (s >= warmup) seconds.push_back(clock.elapsed());
   }
-  std::printf("median %.3f s per step over %d steps (min %.3f, max %.3f)\n", median(seconds), steps,
-              *std::min_element(seconds.begin(), seconds.end()), *std::max_element(seconds.begin(), seconds.end()));
+  if (!trace.empty()) {
+    const torch::autograd::profiler::RecordProfile profile(trace);
+    (void)trainer.step(trainer.shapes()[0], schedule.stages[0].weights, 999).color.item<double>();
+  }
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  std::printf("median %.3f s per step over %d steps (min %.3f, max %.3f), last loss %.6f, peak RSS %.0f MiB\n",
+              median(seconds), steps, *std::min_element(seconds.begin(), seconds.end()),
+              *std::max_element(seconds.begin(), seconds.end()), last_loss, usage.ru_maxrss / 1024.0);
   return 0;
 }

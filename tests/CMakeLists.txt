@@ -6,6 +6,7 @@ include(GoogleTest)
 
 add_executable(learn_tests
   learn/batch_test.cpp
+  learn/fast_path_test.cpp
   learn/losses_test.cpp
   learn/model_test.cpp
   learn/schedule_test.cpp

@@ -5,11 +5,14 @@ add_library(auvnet_learn SHARED
   src/auv_net.cpp
   src/basis_generator.cpp
   src/batch.cpp
+  src/cpu_allocator.cpp
   src/encoder.cpp
+  src/linear.cpp
   src/losses.cpp
   src/masker.cpp
   src/mlp.cpp
   src/model_options.cpp
+  src/precision.cpp
   src/schedule.cpp
   src/trainer.cpp
   src/training_shape.cpp

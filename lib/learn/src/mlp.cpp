@@ -1,5 +1,7 @@
 #include "auvnet/learn/mlp.h"
 
+#include "auvnet/learn/linear.h"
+
 namespace auvnet::learn {
 
 torch::Tensor leaky(const torch::Tensor& x) { return torch::leaky_relu(x, 0.02); }
@@ -13,9 +15,9 @@ ConditionedMlpImpl::ConditionedMlpImpl(int point_features, int code_features, in
 }
 
 torch::Tensor ConditionedMlpImpl::forward(const torch::Tensor& points, const torch::Tensor& code) {
-  torch::Tensor x = leaky(point_in->forward(points) + code_in->forward(code.reshape({1, -1})));
-  for (const auto& layer : *hidden_layers) x = leaky(layer->as<torch::nn::Linear>()->forward(x));
-  return out->forward(x);
+  torch::Tensor x = leaky(linear(points, *point_in) + code_in->forward(code.reshape({1, -1})));
+  for (const auto& layer : *hidden_layers) x = leaky(linear(x, *layer->as<torch::nn::Linear>()));
+  return linear(x, *out);
 }
 
 }  // namespace auvnet::learn

@@ -4,7 +4,9 @@
 
 #include "auvnet/common/random.h"
 #include "auvnet/common/stopwatch.h"
+#include "auvnet/learn/cpu_allocator.h"
 #include "auvnet/learn/error.h"
+#include "autocast_guard.h"
 
 namespace fs = std::filesystem;
 
@@ -22,6 +24,13 @@ std::uint64_t step_seed(std::uint64_t seed, int epoch, int step) {
   return derive_seed(seed, "step " + std::to_string(epoch) + "/" + std::to_string(step));
 }
 
+// The losses are sums over thousands of points: computed in fp32 whatever the products ran in.
+AuvNetOutput in_fp32(const AuvNetOutput& out) {
+  AuvNetOutput f{out.uv.to(torch::kFloat), out.masks.to(torch::kFloat), {}};
+  for (const torch::Tensor& c : out.channels) f.channels.push_back(c.to(torch::kFloat));
+  return f;
+}
+
 }  // namespace
 
 Trainer::Trainer(const ModelOptions& model, const TrainingOptions& options, Schedule schedule,
@@ -29,6 +38,8 @@ Trainer::Trainer(const ModelOptions& model, const TrainingOptions& options, Sche
     : options_(options), schedule_(std::move(schedule)), device_(device) {
   schedule_.validate();
   if (shapes.empty()) throw LearnError("no shapes to train on");
+  AutocastGuard::check(options.precision, device);
+  if (device.is_cpu()) use_caching_cpu_allocator();
   for (const TrainingShape& s : shapes) shapes_.push_back(s.to(device));
   torch::manual_seed(options.seed);
   model_ = AuvNet(model);
@@ -40,8 +51,13 @@ LossTerms Trainer::step(const TrainingShape& shape, const LossWeights& weights, 
   const Batch batch = sample_batch(shape, options_.batch, seed);
   const BatchTargets truth = BatchTargets::gather(shape, batch);
   optimizer_->zero_grad();
-  const ShapeCode code = model_->encode(shape.voxels);
-  const AuvNetOutput out = model_->forward(code, truth.points, truth.normals);
+  AuvNetOutput out;
+  {
+    const AutocastGuard reduced(options_.precision, device_);
+    const ShapeCode code = model_->encode(shape.voxels);
+    out = model_->forward(code, truth.points, truth.normals);
+  }
+  if (options_.precision != Precision::fp32) out = in_fp32(out);
   LossTerms terms = compute_losses(out, truth, batch, weights.prior > 0);
   terms.total(weights).backward();
   optimizer_->step();

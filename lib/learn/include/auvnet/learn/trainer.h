@@ -11,6 +11,7 @@
 
 #include "auvnet/learn/auv_net.h"
 #include "auvnet/learn/batch.h"
+#include "auvnet/learn/precision.h"
 #include "auvnet/learn/schedule.h"
 #include "auvnet/learn/training_shape.h"
 
@@ -21,6 +22,7 @@ struct TrainingOptions {
   BatchOptions batch;
   int checkpoint_every = 5;  // epochs
   std::uint64_t seed = 0;
+  Precision precision = Precision::fp32;  // of the products; parameters and losses stay fp32
 };
 
 // Means over one epoch's steps of the unweighted terms, and of the weighted total.
