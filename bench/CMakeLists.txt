@@ -17,6 +17,11 @@ endif()
 find_package(CLI11 CONFIG REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 
+# One shape fitted in each precision (issue 8): loss reached and seconds per step.
+add_executable(precision_fit precision_fit.cpp)
+target_link_libraries(precision_fit PRIVATE auvnet::learn_io auvnet::common CLI11::CLI11)
+target_compile_options(precision_fit PRIVATE -Wall -Wextra)
+
 # Simplification and baking over the shared VDrift cars (issue 9), with preview renders.
 add_executable(simplify_cars simplify_cars.cpp preview_render.cpp)
 target_link_libraries(simplify_cars PRIVATE auvnet::geometry auvnet::common opencv_imgproc opencv_imgcodecs CLI11::CLI11)

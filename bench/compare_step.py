@@ -66,7 +66,7 @@ def step_flops():
     return parts
 
 
-def matmul_peak(dtype, threads, size=4096, repeats=7):
+def matmul_peak(dtype, threads, size=2048, repeats=5):
     """GFLOP/s of a size^3 product by each of LibTorch's routes, {route: GFLOP/s}: torch.mm (the
     system BLAS for fp32, oneDNN for bf16) and the same product as a 1x1 convolution over a
     channels-last view (oneDNN), the route lib/learn's linear() takes for fp32."""
@@ -115,9 +115,9 @@ def main():
     precisions = args.precisions.split(",")
     common = ["--threads", str(args.threads), "--steps", str(args.steps), "--warmup", str(args.warmup)]
 
-    print(f"load average at start: {load()}")
+    print(f"load average at start: {load()}", flush=True)
     routes = {"fp32": matmul_peak(torch.float32, args.threads), "bf16": matmul_peak(torch.bfloat16, args.threads)}
-    print(f"matmul peak, {args.threads} threads, 4096^3 (GFLOP/s): " + "; ".join(
+    print(f"matmul peak, {args.threads} threads, 2048^3 (GFLOP/s): " + "; ".join(
         f"{p} " + ", ".join(f"{name} {v:.0f}" for name, v in r.items()) for p, r in routes.items()))
     peak = {p: max(r.values()) for p, r in routes.items()}  # the machine's peak: its fastest route
     parts = step_flops()

@@ -51,6 +51,10 @@ TEST(PresetFile, ReadsEveryTable) {
   EXPECT_EQ(p.model.generators[1].width, 32);
   EXPECT_EQ(p.model.uv_mapper_width, 1024);  // not given: the reference size
   EXPECT_DOUBLE_EQ(p.training.learning_rate, 1e-3);
+  EXPECT_EQ(p.training.precision, learn::Precision::fp32);  // not given
+  EXPECT_EQ(learn::parse_learn_preset(replaced(kValid, "[training]", "[training]\nprecision = \"bf16\""), "test.toml")
+                .training.precision,
+            learn::Precision::bf16);
   ASSERT_EQ(p.schedule.stages.size(), 1u);
   EXPECT_EQ(p.schedule.stages[0].prior_epochs, 1);
   EXPECT_DOUBLE_EQ(p.schedule.stages[0].weights.xyz, 10);
@@ -65,6 +69,7 @@ TEST(PresetFile, WrongKeysAndValuesAreNamed) {
       {replaced(kValid, "prior = 1 }", "prior = 1, shine = 2 }"), "'shine'"},
       {replaced(kValid, "epochs = 3", "epochs = 0"), "'epochs'"},
       {replaced(kValid, "[training]", "[traning]"), "'traning'"},
+      {replaced(kValid, "[training]", "[training]\nprecision = \"fp8\""), "expected fp32, bf16 or fp16"},
       {replaced(kValid, "[[stages]]", "[[stage]]"), "'stage'"},
       {replaced(kValid, "[{ width = 64, bases = 8 }, ", "["), "2 generators"},
       {"[model\n", "test.toml:1"}};

@@ -131,12 +131,20 @@ void read_model(const TableReader& t, ModelOptions& m) {
 }
 
 void read_training(const TableReader& t, TrainingOptions& o) {
-  t.allow({"learning_rate", "points_per_step", "smoothness_anchors", "neighbours_per_anchor", "checkpoint_every"});
+  t.allow({"learning_rate", "points_per_step", "smoothness_anchors", "neighbours_per_anchor", "checkpoint_every",
+           "precision"});
   t.number("learning_rate", o.learning_rate);
   t.integer("points_per_step", o.batch.points, 1);
   t.integer("smoothness_anchors", o.batch.anchors, 0);
   t.integer("neighbours_per_anchor", o.batch.neighbours_per_anchor, 0);
   t.integer("checkpoint_every", o.checkpoint_every, 1);
+  std::string precision = precision_name(o.precision);
+  t.text("precision", precision);
+  try {
+    o.precision = parse_precision(precision);
+  } catch (const LearnError& e) {
+    t.fail(e.what());
+  }
 }
 
 Stage read_stage(const TableReader& t) {
