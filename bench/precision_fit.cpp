@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "auvnet/common/stopwatch.h"
+#include "auvnet/learn/error.h"
 #include "auvnet/learn/io/preset_file.h"
 #include "auvnet/learn/io/training_set_file.h"
 #include "auvnet/learn/trainer.h"
