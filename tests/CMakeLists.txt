@@ -85,3 +85,16 @@ target_include_directories(texture_tests PRIVATE geometry)
 target_compile_definitions(texture_tests PRIVATE AUVNET_SHARED_DATA_DIR="${AUVNET_SHARED_DATA_DIR}")
 target_link_libraries(texture_tests PRIVATE auvnet::texture auvnet::geometry opencv_core GTest::gtest GTest::gtest_main)
 gtest_discover_tests(texture_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} DISCOVERY_TIMEOUT 60)
+
+# Evaluation: IoU, label transfer images, UV distortion and overlap with known answers.
+add_executable(eval_tests
+  eval/iou_test.cpp
+  eval/labels_test.cpp
+  eval/uv_distortion_test.cpp
+  eval/uv_overlap_test.cpp
+  geometry/test_meshes.cpp
+)
+target_include_directories(eval_tests PRIVATE geometry)
+target_compile_definitions(eval_tests PRIVATE AUVNET_SHARED_DATA_DIR="${AUVNET_SHARED_DATA_DIR}")
+target_link_libraries(eval_tests PRIVATE auvnet::eval auvnet::geometry opencv_core GTest::gtest GTest::gtest_main)
+gtest_discover_tests(eval_tests DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,56 @@
+#pragma once
+// auv-eval: a trained run's one-shot segmentation scores (against both baselines) and the UV
+// quality of its aligned meshes, over every labelled shape of a dataset.
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "auvnet/eval/one_shot.h"
+#include "auvnet/eval/shape_eval.h"
+
+namespace auvnet::eval {
+
+struct EvalOptions {
+  std::filesystem::path run;
+  std::filesystem::path dataset;   // empty: the run's
+  // Where each shape's labels are: LABELS_DIR/NAME.json when labels_dir is set, else the file
+  // `labels_name` beside the shape's source mesh (the VDrift cars' parts.json).
+  std::filesystem::path labels_dir;
+  std::string labels_name = "parts.json";
+  std::vector<std::string> exemplars;  // empty: `exemplar_count` shapes drawn with the seed
+  int exemplar_count = 5;
+  std::vector<std::string> shapes;     // empty: every shape of the dataset
+  ShapeEvalOptions shape;
+  int threads = 1;                     // LibTorch intra-op threads
+};
+
+struct ShapeSummary {
+  std::string name;
+  long faces = 0, matched_faces = 0;
+  UvQuality quality;
+};
+
+struct EvalReport {
+  std::vector<std::string> part_names;
+  std::vector<ShapeSummary> shapes;
+  std::vector<ExemplarScores> exemplars;
+};
+
+struct EvalCallbacks {
+  std::function<void(const std::string&)> message;
+  std::function<void(const std::string& shape, size_t done, size_t total)> on_shape;
+};
+
+// Throws EvalError (or a lower layer's error) for a bad run, dataset, label file or shape name;
+// a shape without a label file is left out with a message.
+EvalReport evaluate_run(const EvalOptions& options, const EvalCallbacks& callbacks);
+
+// The report's tables in Markdown: IoU (mean and spread over exemplars, per part and mean) for
+// the three methods side by side; UV quality summarised over shapes and per shape.
+std::string report_markdown(const EvalReport& report);
+
+// The whole report (every per-shape and per-exemplar figure) as JSON.
+void write_report_json(const std::filesystem::path& file, const EvalReport& report);
+
+}  // namespace auvnet::eval

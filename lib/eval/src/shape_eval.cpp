@@ -1,0 +1,164 @@
+#include "auvnet/eval/shape_eval.h"
+
+#include <Eigen/Geometry>
+#include <numeric>
+
+#include "auvnet/common/random.h"
+#include "auvnet/eval/error.h"
+#include "auvnet/eval/uv_distortion.h"
+#include "auvnet/eval/uv_overlap.h"
+#include "auvnet/geometry/dataset.h"
+#include "auvnet/geometry/prior.h"
+#include "auvnet/geometry/shape_mesh.h"
+#include "auvnet/geometry/surface_point.h"
+
+namespace auvnet::eval {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// `count` distinct indices of 0 .. n-1, seeded (all of them, in order, when count >= n).
+std::vector<Eigen::Index> draw_indices(Eigen::Index n, int count, std::uint64_t seed) {
+  std::vector<Eigen::Index> all(static_cast<size_t>(n));
+  std::iota(all.begin(), all.end(), 0);
+  if (count >= n) return all;
+  Random random(seed);
+  for (size_t k = 0; k < static_cast<size_t>(count); ++k) {  // partial Fisher-Yates
+    std::swap(all[k], all[k + random.below(all.size() - k)]);
+  }
+  all.resize(static_cast<size_t>(count));
+  return all;
+}
+
+// The loaded mesh's faces labelled from the label file (face or point form).
+Eigen::VectorXi label_faces(const PartLabels& labels, const geometry::ShapeRecord& record, const geometry::Mesh& mesh,
+                            const fs::path& labels_file, double tolerance, long* matched) {
+  if (labels.face_labels.size() == 0) {  // point labels: nothing to match
+    *matched = -1;
+    return Eigen::VectorXi::Constant(mesh.F.rows(), -1);
+  }
+  const Eigen::MatrixXd centroids = obj_face_centroids(record.source);
+  if (centroids.rows() != labels.face_labels.size()) {
+    throw EvalError(labels_file.string() + ": " + std::to_string(labels.face_labels.size()) + " face labels but " +
+                    record.source.string() + " has " + std::to_string(centroids.rows()) + " faces");
+  }
+  // The loaded mesh back in the source file's coordinates.
+  geometry::Mesh source = mesh;
+  const Eigen::Matrix4d back = record.transform.inverse();
+  source.V = ((source.V * back.topLeftCorner<3, 3>().transpose()).rowwise() + back.topRightCorner<3, 1>().transpose())
+                 .eval();
+  const double diagonal = (centroids.colwise().maxCoeff() - centroids.colwise().minCoeff()).norm();
+  const FaceLabelMatch match = match_face_labels(centroids, labels.face_labels, source, tolerance * diagonal);
+  *matched = match.matched;
+  return match.labels;
+}
+
+}  // namespace
+
+ShapeEval evaluate_shape(const texture::SurfaceMapper& mapper, const texture::ChartFrames& frames,
+                         const fs::path& shape_file, const fs::path& labels_file, const ShapeEvalOptions& options,
+                         bool keep_mesh, const std::function<void(const std::string&)>& warn) {
+  const geometry::ShapeRecord record = geometry::read_shape(shape_file);
+  const geometry::Mesh mesh = geometry::load_shape_mesh(record, warn);
+  const PartLabels labels = read_part_labels(labels_file);
+  ShapeEval shape;
+  shape.name = record.name;
+  shape.part_names = labels.part_names;
+  shape.faces = mesh.F.rows();
+  const Eigen::VectorXi face_labels =
+      label_faces(labels, record, mesh, labels_file, options.match_tolerance, &shape.matched_faces);
+  if (labels.point_labels.size() > 0 && labels.point_labels.size() != record.cloud.size()) {
+    throw EvalError(labels_file.string() + ": " + std::to_string(labels.point_labels.size()) + " point labels but " +
+                    shape_file.string() + " stores " + std::to_string(record.cloud.size()) + " points");
+  }
+  if (record.prior_targets.uv.rows() != record.cloud.size()) {
+    throw EvalError(shape_file.string() + ": no prior targets stored (the prior-only baseline needs them)");
+  }
+
+  // The evaluated points: a seeded subset of the stored area-weighted samples.
+  const auto picked = draw_indices(record.cloud.size(), options.points, derive_seed(options.seed, record.name));
+  const Eigen::Index n = static_cast<Eigen::Index>(picked.size());
+  shape.points.resize(n, 3);
+  Eigen::MatrixXd normals(n, 3);
+  shape.truth.resize(n);
+  shape.prior_chart.resize(n);
+  shape.prior_uv.resize(n, 2);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const Eigen::Index p = picked[static_cast<size_t>(i)];
+    shape.points.row(i) = record.cloud.points.row(p).cast<double>();
+    normals.row(i) = record.cloud.normals.row(p).cast<double>();
+    const int face = record.cloud.face[p];
+    shape.truth[i] = labels.point_labels.size() > 0 ? labels.point_labels[p]
+                     : (face >= 0 && face < face_labels.size()) ? face_labels[face] : -1;
+    Eigen::Index chart = 0;
+    record.prior_targets.masks.row(p).maxCoeff(&chart);
+    shape.prior_chart[i] = static_cast<int>(chart);
+    shape.prior_uv.row(i) = record.prior_targets.uv.row(p).cast<double>();
+  }
+  const texture::SurfaceMaps maps = mapper.map(record.voxels, shape.points, normals);
+  shape.learned_chart = texture::chart_of(maps.masks);
+  shape.learned_tex.resize(n, 2);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    shape.learned_tex.row(i) = frames.to_texture(shape.learned_chart[i], maps.uv.row(i).transpose()).transpose();
+  }
+
+  // UV quality of the aligned mesh, the one auv-export writes.
+  texture::TextureOptions texture_options;
+  texture_options.size = options.label_size;
+  texture::AlignedShape aligned = texture::align_shape(mapper, frames, record.voxels, mesh, texture_options);
+  const FaceDistortion distortion =
+      face_distortion(aligned.mesh.V, aligned.mesh.F, aligned.mesh.UV, aligned.mesh.FUV, aligned.mesh.FM);
+  const WeightedSummary area = weighted_summary(distortion.area, distortion.weight);
+  const WeightedSummary angle = weighted_summary(distortion.angle, distortion.weight);
+  double flipped = 0, collapsed = 0;
+  for (Eigen::Index f = 0; f < aligned.mesh.F.rows(); ++f) {
+    if (distortion.flipped[static_cast<size_t>(f)]) flipped += distortion.weight[f];
+    if (distortion.collapsed[static_cast<size_t>(f)]) collapsed += distortion.weight[f];
+  }
+  const double total_area = distortion.weight.sum();
+  const OverlapResult overlap = texel_overlap(shape.points, shape.learned_chart, shape.learned_tex, mapper.charts(),
+                                              options.overlap_resolution, options.overlap_distance);
+  shape.quality = {area.mean, area.p95, angle.mean, angle.p95, flipped / total_area, collapsed / total_area,
+                   overlap.total, overlap.per_chart, {}};
+  for (const texture::ChartTexture& chart : aligned.charts) {
+    shape.quality.utilisation_per_chart.push_back(double(cv::countNonZero(chart.face >= 0)) / double(chart.face.total()));
+  }
+
+  if (keep_mesh) {
+    shape.face_labels = face_labels;
+    if (labels.point_labels.size() > 0) {
+      // Point labels: each face takes the label of the stored points on it (the last one read).
+      shape.face_labels = Eigen::VectorXi::Constant(mesh.F.rows(), -1);
+      for (Eigen::Index p = 0; p < record.cloud.size(); ++p) {
+        const int face = record.cloud.face[p];
+        if (face >= 0 && face < mesh.F.rows()) shape.face_labels[face] = labels.point_labels[p];
+      }
+    }
+    // The prior's map of the mesh: its chart rule at each face centre, its UV target at each vertex.
+    const geometry::Prior& prior = geometry::find_prior(record.prior);
+    geometry::PointCloud centres;
+    centres.points.resize(mesh.F.rows(), 3);
+    centres.normals.resize(mesh.F.rows(), 3);
+    for (Eigen::Index f = 0; f < mesh.F.rows(); ++f) {
+      centres.points.row(f) = ((mesh.V.row(mesh.F(f, 0)) + mesh.V.row(mesh.F(f, 1)) + mesh.V.row(mesh.F(f, 2))) / 3.0).cast<float>();
+      centres.normals.row(f) = geometry::face_normal(mesh, f).transpose().cast<float>();
+    }
+    const geometry::PriorTargets at_faces = prior.compute(centres, record.name);
+    shape.prior_face_chart.resize(mesh.F.rows());
+    for (Eigen::Index f = 0; f < mesh.F.rows(); ++f) {
+      Eigen::Index chart = 0;
+      at_faces.masks.row(f).maxCoeff(&chart);
+      shape.prior_face_chart[f] = static_cast<int>(chart);
+    }
+    geometry::PointCloud vertices;
+    vertices.points = mesh.V.cast<float>();
+    vertices.normals = geometry::PointMatrix::Zero(mesh.V.rows(), 3);
+    vertices.normals.col(1).setOnes();  // the UV target depends on the position alone
+    shape.prior_vertex_uv = prior.compute(vertices, record.name).uv.cast<double>();
+    shape.aligned = std::move(aligned);
+  }
+  return shape;
+}
+
+}  // namespace auvnet::eval
