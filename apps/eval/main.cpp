@@ -34,6 +34,7 @@ int main(int argc, char** argv) {
   app.add_option("--overlap-distance", options.shape.overlap_distance, "Points farther apart than this share no texel")
       ->capture_default_str();
   app.add_option("--threads", options.threads, "CPU threads for LibTorch")->capture_default_str();
+  app.add_option("--images", options.images, "Write each exemplar's label images (PNG) into this folder");
   app.add_option("--json", json_out, "Write the full report here");
   app.add_option("--markdown", markdown_out, "Write the tables here (they are printed as well)");
   CLI11_PARSE(app, argc, argv);

@@ -5,6 +5,7 @@
 #include "auvnet/eval/error.h"
 #include "auvnet/eval/label_images.h"
 #include "auvnet/eval/part_labels.h"
+#include "auvnet/geometry/shape_mesh.h"
 #include "test_meshes.h"
 
 namespace auvnet::eval {
@@ -55,6 +56,23 @@ TEST(PartLabels, MatchesReorderedFacesByTheirCentroids) {
   EXPECT_DOUBLE_EQ(match.rate(), 2.0 / 3.0);
   write(dir.path() / "bad.obj", "v 0 0 0\nf 1 2 3\n");
   EXPECT_THROW(obj_face_centroids(dir.path() / "bad.obj"), EvalError);
+}
+
+TEST(PartLabels, EveryFaceOfARealCarFindsItsLabelThoughTheImporterReordersThem) {
+  const std::filesystem::path car = std::filesystem::path(AUVNET_SHARED_DATA_DIR) / "cars-vdrift" / "350Z";
+  if (!std::filesystem::exists(car / "parts.json")) GTEST_SKIP() << "no shared data at " << car;
+  const PartLabels labels = read_part_labels(car / "parts.json");
+  const Eigen::MatrixXd centroids = obj_face_centroids(car / "model.obj");
+  ASSERT_EQ(centroids.rows(), labels.face_labels.size());
+  const geometry::Mesh mesh = geometry::load_source_mesh(car / "model.obj", {}, [](const std::string&) {});
+  const FaceLabelMatch match = match_face_labels(centroids, labels.face_labels, mesh, 1e-5);
+  EXPECT_EQ(match.matched, mesh.F.rows());
+  // How many the index alone would label right: Assimp may reorder faces across material splits
+  // (printed, not asserted: for this file the order happens to survive).
+  long same = 0;
+  for (Eigen::Index f = 0; f < std::min(mesh.F.rows(), labels.face_labels.size()); ++f) same += match.labels[f] == labels.face_labels[f];
+  std::printf("350Z: %ld faces loaded, %ld matched; %ld of them would get the right label by index\n",
+              static_cast<long>(mesh.F.rows()), match.matched, same);
 }
 
 TEST(LabelImages, RasterisedFacesCarryTheirLabelsAndEmptyTexelsTheNearest) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
 #include <set>
 
 #include "auvnet/common/random.h"
@@ -64,6 +65,21 @@ double median(std::vector<double> values) {
   return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
 }
 
+// DIR/EXEMPLAR-METHOD-chart-K.png: labels in fixed colours (part 0 grey, 1 blue, 2 orange, ...).
+void write_label_pngs(const fs::path& dir, const std::string& exemplar, const std::string& method, const LabelImages& images) {
+  static const cv::Vec3b palette[] = {{160, 160, 160}, {220, 120, 40}, {40, 140, 240}, {80, 200, 80}, {200, 80, 200}};
+  fs::create_directories(dir);
+  for (size_t k = 0; k < images.images.size(); ++k) {
+    const cv::Mat& labels = images.images[k];
+    cv::Mat bgr(labels.size(), CV_8UC3, cv::Scalar(0, 0, 0));
+    for (int r = 0; r < labels.rows; ++r)
+      for (int c = 0; c < labels.cols; ++c)
+        if (labels.at<int>(r, c) >= 0) bgr.at<cv::Vec3b>(r, c) = palette[labels.at<int>(r, c) % 5];
+    const fs::path file = dir / (exemplar + "-" + method + "-chart-" + std::to_string(k) + ".png");
+    if (!cv::imwrite(file.string(), bgr)) throw EvalError(file.string() + ": cannot write the label image");
+  }
+}
+
 std::string format(const char* pattern, double a, double b = 0) {
   char text[64];
   std::snprintf(text, sizeof text, pattern, a, b);
@@ -117,6 +133,10 @@ EvalReport evaluate_run(const EvalOptions& options, const EvalCallbacks& callbac
     if (!exemplars.count(shapes[i].name)) continue;
     say("scoring exemplar " + shapes[i].name);
     report.exemplars.push_back(score_exemplar(shapes, i, mapper.charts(), prior_frame, options.shape.label_size));
+    if (!options.images.empty()) {
+      write_label_pngs(options.images, shapes[i].name, "learned", report.exemplars.back().learned_labels);
+      write_label_pngs(options.images, shapes[i].name, "prior", report.exemplars.back().prior_labels);
+    }
   }
   return report;
 }

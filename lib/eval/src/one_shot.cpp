@@ -92,6 +92,8 @@ ExemplarScores score_exemplar(const std::vector<ShapeEval>& shapes, size_t exemp
       }
     }
   }
+  scores.learned_labels = learned;
+  scores.prior_labels = prior;
   for (size_t m = 0; m < methods; ++m) {
     double sum = 0;
     for (double v : scores.shape_mean[m]) sum += v;

@@ -1,6 +1,7 @@
 #include "auvnet/eval/shape_eval.h"
 
 #include <Eigen/Geometry>
+#include <cmath>
 #include <numeric>
 
 #include "auvnet/common/random.h"
@@ -95,6 +96,26 @@ ShapeEval evaluate_shape(const texture::SurfaceMapper& mapper, const texture::Ch
     record.prior_targets.masks.row(p).maxCoeff(&chart);
     shape.prior_chart[i] = static_cast<int>(chart);
     shape.prior_uv.row(i) = record.prior_targets.uv.row(p).cast<double>();
+  }
+  // The stored points name their face in the mesh preprocessing loaded; the labels are only right
+  // if that is the mesh loaded here: check that each point lies on (the plane of) its face.
+  long off_face = 0;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const int face = record.cloud.face[picked[static_cast<size_t>(i)]];
+    if (face < 0 || face >= mesh.F.rows()) {
+      ++off_face;
+      continue;
+    }
+    const Eigen::Vector3d a = mesh.V.row(mesh.F(face, 0)), normal = geometry::face_normal(mesh, face);
+    const double reach = ((mesh.V.row(mesh.F(face, 1)) - mesh.V.row(mesh.F(face, 0))).norm() +
+                          (mesh.V.row(mesh.F(face, 2)) - mesh.V.row(mesh.F(face, 0))).norm());
+    const Eigen::Vector3d p = shape.points.row(i).transpose();
+    if (std::abs((p - a).dot(normal)) > 1e-4 || (p - a).norm() > reach + 1e-4) ++off_face;
+  }
+  if (off_face > n / 100) {
+    throw EvalError(shape_file.string() + ": " + std::to_string(off_face) + " of " + std::to_string(n) +
+                    " stored points do not lie on the face they name in " + record.source.string() +
+                    " (the mesh has changed since preprocessing?)");
   }
   const texture::SurfaceMaps maps = mapper.map(record.voxels, shape.points, normals);
   shape.learned_chart = texture::chart_of(maps.masks);

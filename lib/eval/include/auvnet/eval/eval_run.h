@@ -23,6 +23,7 @@ struct EvalOptions {
   std::vector<std::string> shapes;     // empty: every shape of the dataset
   ShapeEvalOptions shape;
   int threads = 1;                     // LibTorch intra-op threads
+  std::filesystem::path images;        // when set: each exemplar's label images as PNGs here
 };
 
 struct ShapeSummary {

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "auvnet/eval/label_images.h"
 #include "auvnet/eval/shape_eval.h"
 #include "auvnet/texture/chart_frames.h"
 
@@ -24,6 +25,7 @@ struct ExemplarScores {
   std::vector<std::vector<double>> shape_mean;
   std::vector<double> mean;
   std::vector<std::vector<double>> part_mean;  // per method, per part: mean IoU over the shapes with the part
+  LabelImages learned_labels, prior_labels;    // the exemplar's label images (for inspection)
 };
 
 // The prior's chart frames: each chart's box of the prior UV targets over all shapes' points,
