@@ -5,6 +5,8 @@ find_program(AUVNET_PYTHON python3)
 include(GoogleTest)
 
 add_executable(learn_tests
+  learn/align2d_error_test.cpp
+  learn/align2d_trainer_test.cpp
   learn/batch_test.cpp
   learn/losses_test.cpp
   learn/model_test.cpp
@@ -63,6 +65,8 @@ add_test(NAME installed_package_links_into_a_consumer
 
 # The learner's files (presets, datasets, run folders): needs the geometry layer too.
 add_executable(learn_io_tests
+  learn/align2d_faces_test.cpp
+  learn/align2d_warp_test.cpp
   learn/fit_test.cpp
   learn/preset_file_test.cpp
   geometry/test_meshes.cpp
@@ -70,5 +74,5 @@ add_executable(learn_io_tests
 target_include_directories(learn_io_tests PRIVATE geometry)
 target_compile_definitions(learn_io_tests PRIVATE
   AUVNET_SHARED_DATA_DIR="${AUVNET_SHARED_DATA_DIR}" AUVNET_SOURCE_CONFIG_DIR="${AUVNET_SOURCE_CONFIG_DIR}")
-target_link_libraries(learn_io_tests PRIVATE auvnet::learn_io auvnet::geometry opencv_core GTest::gtest GTest::gtest_main)
+target_link_libraries(learn_io_tests PRIVATE auvnet::learn_io auvnet::geometry opencv_core opencv_imgcodecs GTest::gtest GTest::gtest_main)
 gtest_discover_tests(learn_io_tests DISCOVERY_TIMEOUT 120)

@@ -14,6 +14,11 @@ add_library(auvnet_learn SHARED
   src/trainer.cpp
   src/training_shape.cpp
   src/uv_mapper.cpp
+  # The 2D texture alignment module of Sec. 3.1 (auv-align2d).
+  src/align2d/align_net.cpp
+  src/align2d/align_trainer.cpp
+  src/align2d/alignment_error.cpp
+  src/align2d/image_encoder.cpp
 )
 add_library(auvnet::learn ALIAS auvnet_learn)
 set_target_properties(auvnet_learn PROPERTIES EXPORT_NAME learn
@@ -32,8 +37,12 @@ install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 if(NOT AUVNET_LEARN_ONLY)
   find_package(tomlplusplus CONFIG REQUIRED)
   find_package(nlohmann_json CONFIG REQUIRED)
-  find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+  find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs photo)
   add_library(auvnet_learn_io SHARED
+    io/src/align2d_experiment.cpp
+    io/src/align2d_faces.cpp
+    io/src/align2d_figure.cpp
+    io/src/align2d_warp.cpp
     io/src/fit.cpp
     io/src/preset_file.cpp
     io/src/preview.cpp
@@ -47,8 +56,8 @@ if(NOT AUVNET_LEARN_ONLY)
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/io/include>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_compile_options(auvnet_learn_io PRIVATE -Wall -Wextra)
-  target_link_libraries(auvnet_learn_io PUBLIC auvnet::learn
-    PRIVATE auvnet::geometry tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json opencv_imgproc opencv_imgcodecs)
+  target_link_libraries(auvnet_learn_io PUBLIC auvnet::learn opencv_core  # the align2d headers use cv:: types
+    PRIVATE auvnet::geometry tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json opencv_imgproc opencv_imgcodecs opencv_photo)
   install(TARGETS auvnet_learn_io EXPORT auvnetTargets
     LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
   install(DIRECTORY io/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
