@@ -28,7 +28,7 @@ for s in manifest["shapes"]:
 json.dump(manifest, open(os.path.join(target, "manifest.json"), "w"), indent=2)
 PY
 [ -f "$WORK/run/checkpoint.pt" ] || "$BUILD/apps/fit/auv-fit" --dataset "$WORK/train" --preset "$PRESET" --out "$WORK/run"
-"$BUILD/apps/export/auv-export" --run "$WORK/run" --out "$WORK/export"
+[ -d "$WORK/export" ] || "$BUILD/apps/export/auv-export" --run "$WORK/run" --out "$WORK/export"
 
 # The held-out cars as a user's untextured meshes: the same OBJ, its materials without images.
 mkdir -p "$WORK/untextured"
@@ -39,3 +39,26 @@ done
 MESHES=$(printf "$WORK/untextured/%s.obj," "${HELD_OUT[@]}")
 time "$BUILD/apps/transfer/auv-transfer" --fit "${MESHES%,}" --run "$WORK/run" --exports "$WORK/export" \
     --out "$WORK/fitted" --texture 350Z,ATT,M8,RG
+
+# One-shot segmentation with the fit's model on the 42 training cars and the 5 fitted ones
+# together (exemplars: training cars), every car's labels from its parts.json.
+/usr/bin/python3 - "$WORK" "$CARS" <<'PY'
+import json, os, shutil, sys
+work, cars = sys.argv[1], sys.argv[2]
+train = json.load(open(os.path.join(work, "train", "manifest.json")))
+fitted = json.load(open(os.path.join(work, "fitted", "dataset", "manifest.json")))
+combined = os.path.join(work, "combined")
+os.makedirs(os.path.join(combined, "shapes"), exist_ok=True)
+os.makedirs(os.path.join(work, "labels"), exist_ok=True)
+for folder, manifest in ((os.path.join(work, "train"), train), (os.path.join(work, "fitted", "dataset"), fitted)):
+    for s in manifest["shapes"]:
+        link = os.path.join(combined, "shapes", s["name"])
+        if not os.path.exists(link):
+            os.symlink(os.path.realpath(os.path.join(folder, "shapes", s["name"])), link)
+        shutil.copy(os.path.join(cars, s["name"], "parts.json"), os.path.join(work, "labels", s["name"] + ".json"))
+train["shapes"] += fitted["shapes"]
+train["shapes"].sort(key=lambda s: s["name"])
+json.dump(train, open(os.path.join(combined, "manifest.json"), "w"), indent=2)
+PY
+"$BUILD/apps/eval/auv-eval" --run "$WORK/fitted/fit" --dataset "$WORK/combined" --labels-dir "$WORK/labels" \
+    --exemplars 350Z,CS,M3,RG,XS --json "$WORK/eval.json" --markdown "$WORK/eval.md"

@@ -81,7 +81,7 @@ int main(int argc, char** argv) {
   app.add_option("--grid", grid, "Instead: the first N exported shapes, each with every one's texture");
   app.add_option("--out", out, "Output folder")->required();
   app.add_option("--cell", cell, "Width in pixels of one rendered hybrid")->capture_default_str();
-  app.add_option("--fit", fitting.meshes, "New meshes to fit to --run first")->check(CLI::ExistingFile);
+  app.add_option("--fit", fitting.meshes, "New meshes to fit to --run first")->check(CLI::ExistingFile)->delimiter(',');
   app.add_option("--run", fitting.run, "With --fit: the trained run (auv-fit --out; only read)");
   app.add_option("--epochs", fitting.epochs, "With --fit: epochs of the run's last stage")->capture_default_str();
   app.add_option("--copies", fitting.copies, "With --fit: copies of each new mesh per epoch (0: as many as the run's "
