@@ -2,14 +2,12 @@
 
 #include <gtest/gtest.h>
 
-#include "auvnet/geometry/preprocess_batch.h"
 #include "auvnet/learn/error.h"
 #include "auvnet/learn/io/trained_model.h"
 #include "test_meshes.h"
 #include "tiny_preset.h"
 
 namespace learn = auvnet::learn;
-namespace geo = auvnet::geometry;
 namespace fs = std::filesystem;
 
 namespace {
@@ -26,16 +24,9 @@ std::vector<torch::Tensor> generator_parameters(const learn::AuvNet& model) {
 
 TEST(FitNewShapes, LeavesTheRunAloneAndKeepsItsTextureBasis) {
   auvnet::test::ScratchDir dir;
-  auvnet::test::write_plain_obj(dir / "train/long.obj", auvnet::test::box({0, 0, 0}, {3, 1, 1}));
-  auvnet::test::write_plain_obj(dir / "train/tall.obj", auvnet::test::box({0, 0, 0}, {2, 1, 2}));
+  auvnet::test::write_tiny_run_inputs(dir);
   auvnet::test::write_plain_obj(dir / "new/wide.obj", auvnet::test::box({0, 0, 0}, {2, 1, 3}));
-  geo::PreprocessSettings settings;
-  settings.points = 2000;
-  settings.voxel_resolution = 16;
-  settings.prior = "shapenet-cars";
-  geo::preprocess_batch(geo::find_shapes(dir / "train"), dir / "data", settings, 1, {});
-  geo::preprocess_batch(geo::find_shapes(dir / "new"), dir / "new-data", settings, 1, {});
-  auvnet::test::write_file(dir / "tiny.toml", auvnet::test::kTinyPreset);
+  auvnet::test::preprocess_for_tiny_preset(dir / "new", dir / "new-data");
   learn::FitOptions run;
   run.dataset = dir / "data";
   run.run = dir / "run";

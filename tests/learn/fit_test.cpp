@@ -4,13 +4,11 @@
 
 #include <fstream>
 
-#include "auvnet/geometry/preprocess_batch.h"
 #include "auvnet/learn/error.h"
 #include "test_meshes.h"
 #include "tiny_preset.h"
 
 namespace learn = auvnet::learn;
-namespace geo = auvnet::geometry;
 namespace fs = std::filesystem;
 
 namespace {
@@ -26,14 +24,7 @@ int lines(const fs::path& file) {
 
 TEST(Fit, WritesARunAndResumesIt) {
   auvnet::test::ScratchDir dir;
-  auvnet::test::write_plain_obj(dir / "in/long.obj", auvnet::test::box({0, 0, 0}, {3, 1, 1}));
-  auvnet::test::write_plain_obj(dir / "in/tall.obj", auvnet::test::box({0, 0, 0}, {2, 1, 2}));
-  geo::PreprocessSettings settings;
-  settings.points = 2000;
-  settings.voxel_resolution = 16;
-  settings.prior = "shapenet-cars";
-  geo::preprocess_batch(geo::find_shapes(dir / "in"), dir / "data", settings, 1, {});
-  auvnet::test::write_file(dir / "tiny.toml", auvnet::test::kTinyPreset);
+  auvnet::test::write_tiny_run_inputs(dir);
 
   learn::FitOptions options;
   options.dataset = dir / "data";

@@ -1,6 +1,11 @@
 #pragma once
 // A preset small enough that a whole run on two boxes takes a second or two (two stages of one
-// epoch), for the run-folder tests.
+// epoch), and the datasets it expects, for the run-folder tests.
+#include <filesystem>
+
+#include "auvnet/geometry/preprocess_batch.h"
+#include "test_meshes.h"
+
 namespace auvnet::test {
 
 inline constexpr const char* kTinyPreset = R"(
@@ -28,5 +33,22 @@ weights = { color = 1, normal = 0.1, xyz = 10, smooth = 10, prior = 1 }
 epochs = 1
 weights = { color = 1, normal = 0.1, xyz = 1, smooth = 10, prior = 0 }
 )";
+
+// Every mesh below `meshes` preprocessed into `dataset` as kTinyPreset expects (16^3 voxels).
+inline void preprocess_for_tiny_preset(const std::filesystem::path& meshes, const std::filesystem::path& dataset) {
+  geometry::PreprocessSettings settings;
+  settings.points = 2000;
+  settings.voxel_resolution = 16;
+  settings.prior = "shapenet-cars";
+  geometry::preprocess_batch(geometry::find_shapes(meshes), dataset, settings, 1, {});
+}
+
+// DIR/data: two boxes (long, tall) preprocessed; DIR/tiny.toml: the preset.
+inline void write_tiny_run_inputs(const ScratchDir& dir) {
+  write_plain_obj(dir / "in/long.obj", box({0, 0, 0}, {3, 1, 1}));
+  write_plain_obj(dir / "in/tall.obj", box({0, 0, 0}, {2, 1, 2}));
+  preprocess_for_tiny_preset(dir / "in", dir / "data");
+  write_file(dir / "tiny.toml", kTinyPreset);
+}
 
 }  // namespace auvnet::test
