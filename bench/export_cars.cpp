@@ -64,10 +64,7 @@ std::vector<tex::ChartTexture> splat_charts(const geo::Mesh& original, const geo
         result[k].rgba.at<cv::Vec4b>(r, c) = geo::to_texel(Eigen::Vector4f(mean[0], mean[1], mean[2], mean[3]));
       }
     }
-    const cv::Mat filled = geo::grow_gutter(result[k].rgba, covered, cv::Mat(), options.gutter);
-    if (cv::countNonZero(filled) > 0) {
-      geo::inpaint_rgba(result[k].rgba, ~filled, options.inpaint_radius, options.inpaint_reduction);
-    }
+    tex::fill_uncovered(result[k].rgba, covered, options);
   }
   return result;
 }
@@ -115,12 +112,11 @@ int main(int argc, char** argv) {
     // and with Telea at full resolution.
     double fill_seconds[2] = {0, 0};
     for (int full = 0; full < 2; ++full) {
+      tex::TextureOptions fill = options;
+      if (full) fill.inpaint_reduction = 1;
       for (const tex::ChartTexture& chart : shape.charts) {
         cv::Mat rgba = chart.rgba.clone();
-        const cv::Mat filled = geo::grow_gutter(rgba, chart.face >= 0, cv::Mat(), options.gutter);
-        if (cv::countNonZero(filled) > 0) {
-          geo::inpaint_rgba(rgba, ~filled, options.inpaint_radius, full ? 1 : options.inpaint_reduction);
-        }
+        tex::fill_uncovered(rgba, chart.face >= 0, fill);
       }
       fill_seconds[full] = clock.lap();
     }

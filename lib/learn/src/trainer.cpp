@@ -192,17 +192,21 @@ std::map<std::string, std::string> Trainer::load(const fs::path& file) {
   return metadata;
 }
 
-void Trainer::load_model(const fs::path& file) {
+void Trainer::load_model(const fs::path& file) { load_model_parameters(model_, file, device_); }
+
+int load_model_parameters(AuvNet& model, const fs::path& file, torch::Device device) {
   if (!fs::is_regular_file(file)) throw LearnError(file.string() + ": no checkpoint");
-  torch::serialize::InputArchive archive, model_archive;
   try {
-    archive.load_from(file.string(), device_);
+    torch::serialize::InputArchive archive, model_archive;
+    archive.load_from(file.string(), device);
     archive.read("model", model_archive);
-    model_->load(model_archive);
+    model->load(model_archive);
+    c10::IValue epoch;
+    archive.read("epoch", epoch);
+    return static_cast<int>(epoch.toInt());
   } catch (const c10::Error& e) {
-    throw LearnError(file.string() + ": holds no model of these options (" + e.what_without_backtrace() + ")");
+    throw LearnError(file.string() + ": not a checkpoint of this model (" + e.what_without_backtrace() + ")");
   }
-  // load() replaces the parameters' values in place; the frozen ones stay frozen.
 }
 
 }  // namespace auvnet::learn

@@ -30,10 +30,14 @@ ChartTexture chart_texture(const geometry::Mesh& mesh, const Eigen::MatrixXd& UV
     result.face.at<int>(row, col) = source.face;
     covered.at<uchar>(row, col) = 255;
   }
-  // The gutter gives border texels their neighbours' exact colours; Telea fills what is left.
-  const cv::Mat filled = geometry::grow_gutter(result.rgba, covered, cv::Mat(), options.gutter);
-  if (cv::countNonZero(filled) > 0) geometry::inpaint_rgba(result.rgba, ~filled, options.inpaint_radius, options.inpaint_reduction);
+  fill_uncovered(result.rgba, covered, options);
   return result;
+}
+
+void fill_uncovered(cv::Mat& rgba, const cv::Mat& covered, const TextureOptions& options) {
+  // The gutter gives border texels their neighbours' exact colours; Telea fills what is left.
+  const cv::Mat filled = geometry::grow_gutter(rgba, covered, cv::Mat(), options.gutter);
+  if (cv::countNonZero(filled) > 0) geometry::inpaint_rgba(rgba, ~filled, options.inpaint_radius, options.inpaint_reduction);
 }
 
 }  // namespace auvnet::texture

@@ -4,6 +4,7 @@
 
 #include "auvnet/learn/error.h"
 #include "auvnet/learn/io/fit.h"
+#include "auvnet/learn/trainer.h"
 #include "text_file.h"
 
 namespace fs = std::filesystem;
@@ -20,20 +21,7 @@ TrainedModel load_trained_model(const fs::path& run, torch::Device device) {
   }
   trained.preset = parse_learn_preset(read_text(preset_copy(run)), preset_copy(run));
   trained.model = AuvNet(trained.preset.model);
-  const fs::path checkpoint = checkpoint_file(run);
-  if (!fs::is_regular_file(checkpoint)) throw LearnError(checkpoint.string() + ": no checkpoint");
-  try {
-    torch::serialize::InputArchive archive, model_archive;
-    archive.load_from(checkpoint.string(), device);
-    archive.read("model", model_archive);
-    trained.model->load(model_archive);
-    c10::IValue epoch;
-    archive.read("epoch", epoch);
-    trained.epochs_done = static_cast<int>(epoch.toInt());
-  } catch (const c10::Error& e) {
-    throw LearnError(checkpoint.string() + ": not a checkpoint of this preset's model (" + e.what_without_backtrace() +
-                     ")");
-  }
+  trained.epochs_done = load_model_parameters(trained.model, checkpoint_file(run), device);
   trained.model->to(device);
   trained.model->eval();
   return trained;

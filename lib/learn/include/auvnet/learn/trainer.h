@@ -90,4 +90,9 @@ class Trainer {
   torch::Tensor sums_ = torch::zeros({7}, torch::kFloat64);
 };
 
+// Loads the model parameters of a checkpoint written by Trainer::save into `model` (in place, so
+// parameters keep their requires_grad); returns the checkpoint's complete epochs. Throws
+// LearnError naming the file when it is absent or holds no model of these options.
+int load_model_parameters(AuvNet& model, const std::filesystem::path& file, torch::Device device);
+
 }  // namespace auvnet::learn

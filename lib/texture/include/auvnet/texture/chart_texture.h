@@ -34,4 +34,8 @@ struct ChartTexture {
 ChartTexture chart_texture(const geometry::Mesh& mesh, const Eigen::MatrixXd& UV, const Eigen::MatrixXi& FUV,
                            const Eigen::VectorXi& face_chart, int chart, const TextureOptions& options);
 
+// Fills the texels of `rgba` (CV_8UC4) outside `covered` (CV_8UC1 non-zero) as chart_texture does:
+// options.gutter rings grown from the covered texels, then Telea for everything still empty.
+void fill_uncovered(cv::Mat& rgba, const cv::Mat& covered, const TextureOptions& options);
+
 }  // namespace auvnet::texture
