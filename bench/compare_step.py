@@ -8,8 +8,15 @@ achieved fraction of the measured peak, and each program's peak resident memory.
 
   compare_step.py [--train-step build/bench/train_step] [--threads 2] [--rounds 3] [--steps 10]
                   [--warmup 2] [--precisions fp32,bf16]
+
+Debian's OpenBLAS 0.3.21 takes some recent Xeons for a Prescott (SSE3) unless OPENBLAS_CORETYPE is
+set, which makes plain PyTorch's fp32 products several times slower than they can be; the core
+OpenBLAS chose is printed first, so that an unfair baseline shows (run with, for example,
+OPENBLAS_CORETYPE=SkylakeX on such a machine).
 """
 import argparse
+import ctypes
+import ctypes.util
 import os
 import re
 import statistics
@@ -99,6 +106,16 @@ def run(command):
     return float(found.group(1)), float(found.group(3)), float(found.group(2)), result.stdout.strip()
 
 
+def openblas_core():
+    """The kernel set OpenBLAS chose in this process (the system BLAS behind torch.mm), or why not known."""
+    name = ctypes.util.find_library("openblas")
+    if not name:
+        return "no OpenBLAS found"
+    corename = ctypes.CDLL(name).openblas_get_corename
+    corename.restype = ctypes.c_char_p
+    return corename().decode()
+
+
 def load():
     return " ".join(f"{x:.2f}" for x in os.getloadavg())
 
@@ -115,7 +132,8 @@ def main():
     precisions = args.precisions.split(",")
     common = ["--threads", str(args.threads), "--steps", str(args.steps), "--warmup", str(args.warmup)]
 
-    print(f"load average at start: {load()}", flush=True)
+    print(f"load average at start: {load()}; OpenBLAS core: {openblas_core()} "
+          f"(OPENBLAS_CORETYPE={os.environ.get('OPENBLAS_CORETYPE', 'unset')})", flush=True)
     routes = {"fp32": matmul_peak(torch.float32, args.threads), "bf16": matmul_peak(torch.bfloat16, args.threads)}
     print(f"matmul peak, {args.threads} threads, 2048^3 (GFLOP/s): " + "; ".join(
         f"{p} " + ", ".join(f"{name} {v:.0f}" for name, v in r.items()) for p, r in routes.items()))

@@ -6,6 +6,7 @@ include(GoogleTest)
 
 add_executable(learn_tests
   learn/align2d_error_test.cpp
+  learn/align2d_frequency_test.cpp
   learn/align2d_trainer_test.cpp
   learn/batch_test.cpp
   learn/fast_path_test.cpp

@@ -31,6 +31,11 @@ int main(int argc, char** argv) {
   app.add_option("--generator-width", o.net.generator.width, "Hidden width of the basis generator")
       ->capture_default_str();
   app.add_option("--uv-width", o.net.uv_mapper_width, "Hidden width of the UV mapper")->capture_default_str();
+  app.add_option("--octaves", o.net.octaves, "Frequency bands of uv for the basis generator (0: uv alone)")
+      ->capture_default_str();
+  app.add_option("--band-epochs", o.train.band_epochs,
+                 "Epochs after the prior ones over which the bands open one by one (0: all at once)")
+      ->capture_default_str();
   app.add_option("--code", o.net.encoder.shape_code, "Shape code size")->capture_default_str();
   app.add_option("--epochs", o.train.epochs, "Epochs")->capture_default_str();
   app.add_option("--prior-epochs", o.train.prior_epochs, "Epochs with the prior loss uv = point")->capture_default_str();
@@ -65,9 +70,9 @@ int main(int argc, char** argv) {
       char measured[32] = "";
       if (error >= 0) std::snprintf(measured, sizeof measured, "E %.4f  ", error);
       char line[256];
-      std::snprintf(line, sizeof line, "epoch %3d/%d  %s  mse %.5f (%.2f dB)  prior %.5f  %s%.1f s", r.epoch + 1,
-                    o.train.epochs, r.prior ? "prior" : "recon", r.mse, 10 * std::log10(1 / std::max(r.mse, 1e-12)),
-                    r.prior_mse, measured, r.seconds);
+      std::snprintf(line, sizeof line, "epoch %3d/%d  %s  bands %.1f  mse %.5f (%.2f dB)  prior %.5f  %s%.1f s",
+                    r.epoch + 1, o.train.epochs, r.prior ? "prior" : "recon", r.band_progress, r.mse,
+                    10 * std::log10(1 / std::max(r.mse, 1e-12)), r.prior_mse, measured, r.seconds);
       if (bar) bar->print(line); else std::printf("%s\n", line);
     };
     const align2d::ExperimentResult r = align2d::run_experiment(o, callbacks);

@@ -21,6 +21,7 @@ add_library(auvnet_learn SHARED
   src/align2d/align_net.cpp
   src/align2d/align_trainer.cpp
   src/align2d/alignment_error.cpp
+  src/align2d/frequency_encoding.cpp
   src/align2d/image_encoder.cpp
 )
 add_library(auvnet::learn ALIAS auvnet_learn)

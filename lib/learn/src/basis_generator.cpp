@@ -14,10 +14,10 @@ constexpr size_t kLayers = 7;
 
 }  // namespace
 
-BasisGeneratorImpl::BasisGeneratorImpl(const GeneratorOptions& options) : bases(options.bases) {
+BasisGeneratorImpl::BasisGeneratorImpl(const GeneratorOptions& options, int inputs) : bases(options.bases) {
   const int g = options.width;
   for (size_t l = 0; l < kLayers; ++l) {
-    const int in = l == 0 ? 2 : g + (takes_uv(l) ? 2 : 0);
+    const int in = l == 0 ? inputs : g + (takes_uv(l) ? inputs : 0);
     const int out = l + 1 == kLayers ? options.bases : g;
     layers->push_back(torch::nn::Linear(in, out));
   }

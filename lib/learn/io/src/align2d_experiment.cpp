@@ -33,11 +33,12 @@ nlohmann::json describe(const ExperimentOptions& o, const ExperimentResult& r) {
           {"data", {{"side", o.data.side}, {"face_height", o.data.face_height}, {"jitter", o.data.jitter},
                     {"grid", o.data.grid}, {"inset", o.data.inset}, {"seed", o.data.seed}}},
           {"net", {{"bases", o.net.generator.bases}, {"generator_width", o.net.generator.width},
-                   {"uv_mapper_width", o.net.uv_mapper_width}, {"uv_mapper_layers", o.net.uv_mapper_layers},
+                   {"uv_mapper_width", o.net.uv_mapper_width}, {"uv_mapper_layers", o.net.uv_mapper_layers}, {"octaves", o.net.octaves},
                    {"shape_code", o.net.encoder.shape_code}, {"encoder_features", o.net.encoder.features}}},
           {"train", {{"epochs", o.train.epochs}, {"prior_epochs", o.train.prior_epochs},
                      {"prior_weight", o.train.prior_weight}, {"images_per_step", o.train.images_per_step},
                      {"pixels_per_image", o.train.pixels_per_image}, {"learning_rate", o.train.learning_rate},
+                     {"band_epochs", o.train.band_epochs},
                      {"seed", o.train.seed}}}};
 }
 

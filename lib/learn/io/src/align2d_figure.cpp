@@ -85,7 +85,7 @@ void write_figure(AlignNet& net, const FaceSet& faces, const std::vector<int64_t
   const auto columns = static_cast<int>(shown.size());
   const UvWindow window = fit_window(map_points(net, faces.images, faces.warped_canonical), faces.canonical);
   const torch::Tensor texels = window_uv(window, side);
-  const torch::Tensor basis = net->generator->forward(texels);  // [S * S, N]
+  const torch::Tensor basis = net->basis(texels);  // [S * S, N]
   const torch::Tensor chosen = faces.images.index_select(0, torch::tensor(shown, torch::kInt64));
   const auto [z, coefficients] = net->encode(chosen);
   const torch::Tensor centres = pixel_centres(side);

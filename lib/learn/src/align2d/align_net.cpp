@@ -2,6 +2,7 @@
 
 #include <string>
 
+#include "auvnet/learn/align2d/frequency_encoding.h"
 #include "auvnet/learn/error.h"
 
 namespace auvnet::learn::align2d {
@@ -14,17 +15,22 @@ void AlignNetOptions::validate() const {
                      std::to_string(halvings) + " times by the encoder");
   }
   if (generator.bases < 1 || generator.width < 1 || uv_mapper_width < 1 || uv_mapper_layers < 1 ||
-      encoder.shape_code < 1 || encoder.features < 1) {
-    throw LearnError("align2d: every network size must be at least 1");
+      encoder.shape_code < 1 || encoder.features < 1 || octaves < 0 || octaves > 16) {
+    throw LearnError("align2d: every network size must be at least 1, the frequency bands 0 to 16");
   }
 }
 
-AlignNetImpl::AlignNetImpl(const AlignNetOptions& net_options) : options(net_options) {
+AlignNetImpl::AlignNetImpl(const AlignNetOptions& net_options)
+    : options(net_options), band_progress_(net_options.octaves) {
   options.validate();
   encoder = register_module("encoder", ImageEncoder(options.encoder, options.generator.bases));
   uv_mapper = register_module("uv_mapper", ConditionedMlp(2, options.encoder.shape_code, options.uv_mapper_width,
                                                           options.uv_mapper_layers, 2));
-  generator = register_module("generator", BasisGenerator(options.generator));
+  generator = register_module("generator", BasisGenerator(options.generator, encoded_size(options.octaves)));
+}
+
+torch::Tensor AlignNetImpl::basis(const torch::Tensor& uv) {
+  return generator->forward(options.octaves == 0 ? uv : encode_frequencies(uv, options.octaves, band_progress_));
 }
 
 std::pair<torch::Tensor, torch::Tensor> AlignNetImpl::encode(const torch::Tensor& images) {
@@ -45,8 +51,8 @@ AlignOutput AlignNetImpl::forward(const torch::Tensor& images, const torch::Tens
   AlignOutput out;
   out.uv = torch::stack(uv);
   // One generator pass over every image's points, then each image's own coefficients.
-  const torch::Tensor basis = generator->forward(out.uv.reshape({-1, 2})).reshape({batch, count, -1});
-  out.gray = torch::bmm(basis, coefficients.unsqueeze(2)).squeeze(2);
+  const torch::Tensor values = basis(out.uv.reshape({-1, 2})).reshape({batch, count, -1});
+  out.gray = torch::bmm(values, coefficients.unsqueeze(2)).squeeze(2);
   return out;
 }
 

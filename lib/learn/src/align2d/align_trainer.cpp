@@ -1,5 +1,6 @@
 #include "auvnet/learn/align2d/align_trainer.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numeric>
 #include <string>
@@ -35,10 +36,15 @@ Samples gather(const torch::Tensor& images, const torch::Tensor& centres, const 
 
 void TrainOptions::validate() const {
   if (epochs < 1 || prior_epochs < 0 || images_per_step < 1 || pixels_per_image < 1 || !(learning_rate > 0) ||
-      !(prior_weight >= 0)) {
+      !(prior_weight >= 0) || band_epochs < 0) {
     throw LearnError("align2d training: epochs, images per step and pixels per image must be at least 1, prior "
-                     "epochs and weight at least 0, the learning rate above 0");
+                     "epochs, prior weight and band epochs at least 0, the learning rate above 0");
   }
+}
+
+double TrainOptions::band_progress(int epoch, int octaves) const {
+  if (band_epochs == 0) return octaves;
+  return octaves * std::clamp(static_cast<double>(epoch - prior_epochs) / band_epochs, 0.0, 1.0);
 }
 
 Trainer::Trainer(const AlignNetOptions& model, const TrainOptions& options, torch::Tensor images)
@@ -87,6 +93,8 @@ EpochReport Trainer::train_epoch(const std::function<void(int, int)>& on_step) {
   EpochReport report;
   report.epoch = epoch_;
   report.prior = epoch_ < options_.prior_epochs;
+  report.band_progress = options_.band_progress(epoch_, model_->options.octaves);
+  model_->set_band_progress(report.band_progress);
   for (int s = 0; s < steps; ++s) {
     const auto first = static_cast<size_t>(s) * per_step;
     const std::vector<int64_t> which(order.begin() + static_cast<std::ptrdiff_t>(first),

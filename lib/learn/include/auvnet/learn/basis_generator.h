@@ -9,10 +9,11 @@ namespace auvnet::learn {
 
 struct BasisGeneratorImpl : torch::nn::Module {
   // uv(2) -> G -> G -> G -> G -> G -> G -> bases, LeakyReLU between, uv joined to the inputs of
-  // layers 2 to 4 (the reference's skip connections).
-  explicit BasisGeneratorImpl(const GeneratorOptions& options);
+  // layers 2 to 4 (the reference's skip connections). `inputs`: the width of what stands for uv,
+  // 2 for uv itself, more for an encoding of it (align2d's frequency bands).
+  explicit BasisGeneratorImpl(const GeneratorOptions& options, int inputs = 2);
 
-  // uv [P, 2] -> basis values [P, bases]
+  // uv [P, inputs] -> basis values [P, bases]
   torch::Tensor forward(const torch::Tensor& uv);
 
   // The generator's output for one shape: sigmoid(basis [P, bases] x coefficients [bases, 9]),

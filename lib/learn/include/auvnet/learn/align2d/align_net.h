@@ -18,6 +18,7 @@ struct AlignNetOptions {
   int uv_mapper_width = 128;
   int uv_mapper_layers = 3;  // hidden layers
   GeneratorOptions generator{128, 128};  // width G, N bases (the paper's N = 128)
+  int octaves = 0;  // frequency bands of uv given to the generator (0: uv alone, as the paper)
 
   // Throws LearnError when sizes do not fit together.
   void validate() const;
@@ -37,13 +38,23 @@ struct AlignNetImpl : torch::nn::Module {
   // points [P, 2] of the image coded by z [shape_code] -> uv [P, 2]
   torch::Tensor map(const torch::Tensor& points, const torch::Tensor& z);
 
+  // uv [P, 2] -> the basis values there [P, N], through the frequency bands opened so far.
+  torch::Tensor basis(const torch::Tensor& uv);
+
   // images [B, 1, S, S], points [B, P, 2] on their canvases -> uv and the reconstructed gray values.
   AlignOutput forward(const torch::Tensor& images, const torch::Tensor& points);
+
+  // How far the frequency bands are open, in bands (frequency_encoding.h); all of them unless set.
+  double band_progress() const { return band_progress_; }
+  void set_band_progress(double progress) { band_progress_ = progress; }
 
   AlignNetOptions options;
   ImageEncoder encoder{nullptr};
   ConditionedMlp uv_mapper{nullptr};
   BasisGenerator generator{nullptr};
+
+ private:
+  double band_progress_;
 };
 TORCH_MODULE(AlignNet);
 

@@ -17,15 +17,22 @@ struct TrainOptions {
   int images_per_step = 8;
   int pixels_per_image = 1024;  // drawn uniformly from the S x S canvas
   double learning_rate = 5e-4;
+  // Epochs after the prior epochs over which the generator's frequency bands open, one after the
+  // other at an even pace (AlignNetOptions::octaves); 0: all open from the start.
+  int band_epochs = 0;
   std::uint64_t seed = 0;
 
   void validate() const;  // throws LearnError
+
+  // How far `octaves` bands are open at the start of `epoch` (0-based), in bands.
+  double band_progress(int epoch, int octaves) const;
 };
 
 // Means over one epoch's steps.
 struct EpochReport {
   int epoch = 0;  // 0-based
   bool prior = false;
+  double band_progress = 0;  // frequency bands open, AlignNetImpl::band_progress
   double mse = 0, prior_mse = 0;
   double seconds = 0;
 };
