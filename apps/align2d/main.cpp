@@ -42,6 +42,9 @@ int main(int argc, char** argv) {
   app.add_option("--images-per-step", o.train.images_per_step, "Images per step")->capture_default_str();
   app.add_option("--pixels", o.train.pixels_per_image, "Random pixels per image per step")->capture_default_str();
   app.add_option("--lr", o.train.learning_rate, "Adam learning rate")->capture_default_str();
+  app.add_flag("--cosine", o.train.cosine_decay,
+               "Let the learning rate fall along a half cosine to 0 over --epochs (set --epochs to what fits "
+               "--minutes)");
   app.add_option("--error-every", o.error_every, "Epochs between measurements of E")->capture_default_str();
   app.add_option("--columns", o.figure_columns, "Images shown in the figure")->capture_default_str();
   app.add_option("--minutes", o.minutes,
@@ -70,8 +73,8 @@ int main(int argc, char** argv) {
       char measured[32] = "";
       if (error >= 0) std::snprintf(measured, sizeof measured, "E %.4f  ", error);
       char line[256];
-      std::snprintf(line, sizeof line, "epoch %3d/%d  %s  bands %.1f  mse %.5f (%.2f dB)  prior %.5f  %s%.1f s",
-                    r.epoch + 1, o.train.epochs, r.prior ? "prior" : "recon", r.band_progress, r.mse,
+      std::snprintf(line, sizeof line, "epoch %3d/%d  %s  lr %.1e  bands %.1f  mse %.5f (%.2f dB)  prior %.5f  %s%.1f s",
+                    r.epoch + 1, o.train.epochs, r.prior ? "prior" : "recon", r.learning_rate, r.band_progress, r.mse,
                     10 * std::log10(1 / std::max(r.mse, 1e-12)), r.prior_mse, measured, r.seconds);
       if (bar) bar->print(line); else std::printf("%s\n", line);
     };

@@ -83,3 +83,18 @@ TEST(Align2dTrainer, RejectsImagesOfTheWrongSize) {
   odd.encoder.channels = {4, 4, 4};
   EXPECT_THROW(align2d::AlignNet{odd}, auvnet::learn::LearnError);
 }
+
+TEST(Align2dTrainer, CosineDecayFallsFromTheRateToZero) {
+  align2d::TrainOptions options = fast(10);
+  options.learning_rate = 1e-3;
+  EXPECT_EQ(options.learning_rate_at(7), 1e-3);  // off: constant
+  options.cosine_decay = true;
+  EXPECT_DOUBLE_EQ(options.learning_rate_at(0), 1e-3);
+  EXPECT_NEAR(options.learning_rate_at(5), 0.5e-3, 1e-12);
+  EXPECT_LT(options.learning_rate_at(9), 0.03e-3);
+  EXPECT_GT(options.learning_rate_at(9), 0);
+  // The trainer's Adam takes the epoch's rate.
+  align2d::Trainer trainer(tiny(), options, blobs(8));
+  for (int e = 0; e < 5; ++e) trainer.train_epoch();
+  EXPECT_NEAR(trainer.train_epoch().learning_rate, 0.5e-3, 1e-12);
+}

@@ -39,6 +39,7 @@ nlohmann::json describe(const ExperimentOptions& o, const ExperimentResult& r) {
                      {"prior_weight", o.train.prior_weight}, {"images_per_step", o.train.images_per_step},
                      {"pixels_per_image", o.train.pixels_per_image}, {"learning_rate", o.train.learning_rate},
                      {"band_epochs", o.train.band_epochs},
+                     {"cosine_decay", o.train.cosine_decay},
                      {"seed", o.train.seed}}}};
 }
 

@@ -42,6 +42,11 @@ void TrainOptions::validate() const {
   }
 }
 
+double TrainOptions::learning_rate_at(int epoch) const {
+  if (!cosine_decay) return learning_rate;
+  return learning_rate * 0.5 * (1 + std::cos(M_PI * std::clamp(static_cast<double>(epoch) / epochs, 0.0, 1.0)));
+}
+
 double TrainOptions::band_progress(int epoch, int octaves) const {
   if (band_epochs == 0) return octaves;
   return octaves * std::clamp(static_cast<double>(epoch - prior_epochs) / band_epochs, 0.0, 1.0);
@@ -95,6 +100,10 @@ EpochReport Trainer::train_epoch(const std::function<void(int, int)>& on_step) {
   report.prior = epoch_ < options_.prior_epochs;
   report.band_progress = options_.band_progress(epoch_, model_->options.octaves);
   model_->set_band_progress(report.band_progress);
+  report.learning_rate = options_.learning_rate_at(epoch_);
+  for (torch::optim::OptimizerParamGroup& group : optimizer_->param_groups()) {
+    static_cast<torch::optim::AdamOptions&>(group.options()).lr(report.learning_rate);
+  }
   for (int s = 0; s < steps; ++s) {
     const auto first = static_cast<size_t>(s) * per_step;
     const std::vector<int64_t> which(order.begin() + static_cast<std::ptrdiff_t>(first),

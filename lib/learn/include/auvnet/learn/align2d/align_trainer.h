@@ -17,6 +17,9 @@ struct TrainOptions {
   int images_per_step = 8;
   int pixels_per_image = 1024;  // drawn uniformly from the S x S canvas
   double learning_rate = 5e-4;
+  // The learning rate falls along a half cosine from learning_rate in the first epoch to 0 after
+  // the last, so that the maps settle instead of jittering with the step noise; off: constant.
+  bool cosine_decay = false;
   // Epochs after the prior epochs over which the generator's frequency bands open, one after the
   // other at an even pace (AlignNetOptions::octaves); 0: all open from the start.
   int band_epochs = 0;
@@ -26,6 +29,9 @@ struct TrainOptions {
 
   // How far `octaves` bands are open at the start of `epoch` (0-based), in bands.
   double band_progress(int epoch, int octaves) const;
+
+  // Adam's learning rate in `epoch` (0-based).
+  double learning_rate_at(int epoch) const;
 };
 
 // Means over one epoch's steps.
@@ -33,6 +39,7 @@ struct EpochReport {
   int epoch = 0;  // 0-based
   bool prior = false;
   double band_progress = 0;  // frequency bands open, AlignNetImpl::band_progress
+  double learning_rate = 0;
   double mse = 0, prior_mse = 0;
   double seconds = 0;
 };
