@@ -93,7 +93,7 @@ TEST(Align2dTrainer, CosineDecayFallsFromTheRateToZero) {
   EXPECT_NEAR(options.learning_rate_at(5), 0.5e-3, 1e-12);
   EXPECT_LT(options.learning_rate_at(9), 0.03e-3);
   EXPECT_GT(options.learning_rate_at(9), 0);
-  // The trainer's Adam takes the epoch's rate.
+  // The trainer trains each epoch at its rate (and reports it).
   align2d::Trainer trainer(tiny(), options, blobs(8));
   for (int e = 0; e < 5; ++e) trainer.train_epoch();
   EXPECT_NEAR(trainer.train_epoch().learning_rate, 0.5e-3, 1e-12);

@@ -11,7 +11,7 @@ torch::Tensor encode_frequencies(const torch::Tensor& uv, int octaves, double pr
   for (int k = 0; k < octaves; ++k) {
     const double open = std::clamp(progress - k, 0.0, 1.0);
     const double weight = (1 - std::cos(M_PI * open)) / 2;
-    const torch::Tensor angle = uv * (std::ldexp(M_PI, k));
+    const torch::Tensor angle = uv * std::ldexp(M_PI, k);
     parts.push_back(weight * torch::sin(angle));
     parts.push_back(weight * torch::cos(angle));
   }

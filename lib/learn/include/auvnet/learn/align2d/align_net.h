@@ -45,7 +45,6 @@ struct AlignNetImpl : torch::nn::Module {
   AlignOutput forward(const torch::Tensor& images, const torch::Tensor& points);
 
   // How far the frequency bands are open, in bands (frequency_encoding.h); all of them unless set.
-  double band_progress() const { return band_progress_; }
   void set_band_progress(double progress) { band_progress_ = progress; }
 
   AlignNetOptions options;

@@ -38,7 +38,7 @@ struct TrainOptions {
 struct EpochReport {
   int epoch = 0;  // 0-based
   bool prior = false;
-  double band_progress = 0;  // frequency bands open, AlignNetImpl::band_progress
+  double band_progress = 0;  // frequency bands open (AlignNetImpl::set_band_progress)
   double learning_rate = 0;
   double mse = 0, prior_mse = 0;
   double seconds = 0;
