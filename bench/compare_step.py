@@ -73,16 +73,32 @@ def step_flops():
     return parts
 
 
+def onednn_sgemm(a, b, c):
+    """c = a b through oneDNN's sgemm (libdnnl, the library LibTorch loads), the call lib/learn's
+    linear() makes for fp32; None when oneDNN is not there."""
+    name = ctypes.util.find_library("dnnl")
+    if not name:
+        return None
+    sgemm = ctypes.CDLL(name).dnnl_sgemm
+    i64, f32, ptr = ctypes.c_int64, ctypes.c_float, ctypes.c_void_p
+    sgemm.argtypes = [ctypes.c_char, ctypes.c_char, i64, i64, i64, f32, ptr, i64, ptr, i64, f32, ptr, i64]
+    m, k, n = a.size(0), a.size(1), b.size(1)
+    return lambda: sgemm(b"N", b"N", m, n, k, 1.0, a.data_ptr(), k, b.data_ptr(), n, 0.0, c.data_ptr(), n)
+
+
 def matmul_peak(dtype, threads, size=2048, repeats=5):
     """GFLOP/s of a size^3 product by each of LibTorch's routes, {route: GFLOP/s}: torch.mm (the
-    system BLAS for fp32, oneDNN for bf16) and the same product as a 1x1 convolution over a
-    channels-last view (oneDNN), the route lib/learn's linear() takes for fp32."""
-    torch.set_num_threads(threads)
+    system BLAS for fp32, oneDNN for bf16), the same product as a 1x1 convolution over a
+    channels-last view (oneDNN) and, for fp32, oneDNN's sgemm (what lib/learn's linear() calls)."""
+    torch.set_num_threads(threads)  # OpenMP's thread count, which oneDNN's sgemm reads too
     a = torch.randn(size, size).to(dtype)
     b = torch.randn(size, size).to(dtype)
     kernel = b.t().reshape(size, size, 1, 1)
     image = a.view(1, size, 1, size).permute(0, 3, 1, 2)
     routes = {"mm": lambda: a.mm(b), "conv1x1": lambda: torch.nn.functional.conv2d(image, kernel)}
+    sgemm = onednn_sgemm(a, b, torch.empty(size, size)) if dtype == torch.float32 else None
+    if sgemm:
+        routes["onednn-sgemm"] = sgemm
     speeds = {}
     for name, product in routes.items():
         product()
@@ -160,9 +176,10 @@ def main():
         ours, theirs = statistics.median(seconds[("auvnet", p)]), statistics.median(seconds[("pytorch", p)])
         ratios = [t / o for o, t in zip(seconds[("auvnet", p)], seconds[("pytorch", p)])]
         achieved = flops / ours / 1e9
+        fractions = [f"{100 * achieved / peak[q]:.0f}% of the {q} peak" for q in dict.fromkeys([p, "fp32"])]
         print(f"  {p}: auvnet {ours:.3f} s, pytorch {theirs:.3f} s, pytorch/auvnet {theirs / ours:.2f}x "
               f"(per round {', '.join(f'{x:.2f}' for x in ratios)}); auvnet {achieved:.0f} GFLOP/s = "
-              f"{100 * achieved / peak[p]:.0f}% of the {p} peak, {100 * achieved / peak['fp32']:.0f}% of the fp32 peak; "
+              f"{', '.join(fractions)}; "
               f"peak RSS auvnet {memory[('auvnet', p)]:.0f} MiB, pytorch {memory[('pytorch', p)]:.0f} MiB")
     if "fp32" in precisions and "bf16" in precisions:
         for who in ("auvnet", "pytorch"):

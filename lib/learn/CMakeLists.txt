@@ -32,6 +32,18 @@ target_include_directories(auvnet_learn PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_options(auvnet_learn PRIVATE -Wall -Wextra)
 target_link_libraries(auvnet_learn PUBLIC torch auvnet::common)
+# oneDNN's sgemm for the fp32 CPU products (src/linear.cpp): the library LibTorch already loads.
+find_path(ONEDNN_INCLUDE_DIR oneapi/dnnl/dnnl.h)
+find_library(ONEDNN_LIBRARY dnnl)
+if(ONEDNN_INCLUDE_DIR AND ONEDNN_LIBRARY)
+  target_include_directories(auvnet_learn PRIVATE ${ONEDNN_INCLUDE_DIR})
+  target_link_libraries(auvnet_learn PRIVATE ${ONEDNN_LIBRARY})
+  target_compile_definitions(auvnet_learn PRIVATE AUVNET_HAVE_ONEDNN)
+elseif(AUVNET_LEARN_ONLY)
+  message(STATUS "oneDNN headers not found: fp32 CPU products go through torch::nn::Linear")
+else()
+  message(FATAL_ERROR "oneDNN not found (Debian 12: apt-get install libdnnl-dev)")
+endif()
 install(TARGETS auvnet_learn EXPORT auvnetTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

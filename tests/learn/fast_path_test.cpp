@@ -1,6 +1,6 @@
-// The step's fast paths against straightforward ones: linear() (oneDNN through a 1x1 convolution)
-// against torch::nn::Linear and against the whole model in float64 (which takes Linear), and the
-// bf16 step against the fp32 step.
+// The step's fast paths against straightforward ones: linear() (oneDNN's sgemm) against
+// torch::nn::Linear and against the whole model in float64 (which takes Linear), and the bf16 step
+// against the fp32 step.
 #include <gtest/gtest.h>
 
 #include "auvnet/learn/error.h"
@@ -20,7 +20,7 @@ double relative_error(const torch::Tensor& a, const torch::Tensor& b) {
 
 learn::TrainingOptions options_for(learn::Precision precision) {
   learn::TrainingOptions options;
-  options.batch = {1024, 64, 4};  // rows enough for linear() to take the convolution
+  options.batch = {1024, 64, 4};
   options.seed = 5;
   options.precision = precision;
   return options;
@@ -35,25 +35,45 @@ learn::ModelOptions wide_tiny_model() {
 
 }  // namespace
 
-TEST(FastPath, LinearByConvolutionMatchesLinear) {
+TEST(FastPath, OnednnLinearMatchesLinear) {
+  if (!learn::has_onednn_linear()) GTEST_SKIP() << "built without oneDNN";
   torch::manual_seed(1);
-  torch::nn::Linear layer(40, 24);
-  const torch::Tensor x = torch::randn({learn::kMinConvolutionRows + 17, 40});
-  const torch::Tensor upstream = torch::randn({x.size(0), 24});
-  auto run = [&](bool convolution) {
-    const torch::Tensor input = x.clone().requires_grad_();
-    layer->zero_grad();
-    const torch::Tensor y = convolution ? learn::linear_by_convolution(input, layer->weight, layer->bias) : layer->forward(input);
-    (y * upstream).sum().backward();
-    return std::vector<torch::Tensor>{y.detach(), input.grad(), layer->weight.grad().clone(), layer->bias.grad().clone()};
-  };
-  const auto fast = run(true), plain = run(false);
-  const char* names[] = {"output", "input gradient", "weight gradient", "bias gradient"};
-  for (size_t i = 0; i < fast.size(); ++i) {
-    EXPECT_EQ(fast[i].sizes(), plain[i].sizes()) << names[i];
-    EXPECT_LT(relative_error(fast[i], plain[i]), 1e-5) << names[i];
+  for (const bool with_bias : {true, false}) {
+    for (const int64_t rows : {1, 3, 1041}) {
+      torch::nn::Linear layer(torch::nn::LinearOptions(40, 24).bias(with_bias));
+      // A transposed (not contiguous) input, as a caller may hand in.
+      const torch::Tensor x = torch::randn({40, rows}).t();
+      const torch::Tensor upstream = torch::randn({rows, 24});
+      auto run = [&](bool sgemm) {
+        const torch::Tensor input = x.clone().requires_grad_();
+        layer->zero_grad();
+        const torch::Tensor y = sgemm ? learn::onednn_linear(input, layer->weight, layer->bias) : layer->forward(input);
+        (y * upstream).sum().backward();
+        std::vector<torch::Tensor> values{y.detach(), input.grad(), layer->weight.grad().clone()};
+        if (with_bias) values.push_back(layer->bias.grad().clone());
+        return values;
+      };
+      const auto fast = run(true), plain = run(false);
+      const char* names[] = {"output", "input gradient", "weight gradient", "bias gradient"};
+      for (size_t i = 0; i < fast.size(); ++i) {
+        EXPECT_EQ(fast[i].sizes(), plain[i].sizes()) << names[i] << ", " << rows << " rows";
+        EXPECT_LT(relative_error(fast[i], plain[i]), 1e-5) << names[i] << ", " << rows << " rows";
+      }
+      EXPECT_TRUE(fast[0].is_contiguous());
+    }
   }
-  EXPECT_TRUE(fast[0].is_contiguous());
+}
+
+TEST(FastPath, OnednnLinearSkipsGradientsNobodyNeeds) {
+  if (!learn::has_onednn_linear()) GTEST_SKIP() << "built without oneDNN";
+  torch::nn::Linear layer(8, 4);
+  layer->bias.requires_grad_(false);
+  const torch::Tensor x = torch::randn({600, 8});  // needs no gradient
+  learn::onednn_linear(x, layer->weight, layer->bias).sum().backward();
+  EXPECT_FALSE(x.grad().defined());
+  EXPECT_FALSE(layer->bias.grad().defined());
+  ASSERT_TRUE(layer->weight.grad().defined());
+  EXPECT_LT(relative_error(layer->weight.grad(), torch::ones({4, 1}).mm(x.sum(0, true))), 1e-5);
 }
 
 TEST(FastPath, ModelLossesAndGradientsMatchFloat64) {
@@ -78,7 +98,7 @@ TEST(FastPath, ModelLossesAndGradientsMatchFloat64) {
     for (const torch::Tensor& p : model->parameters()) values.push_back(p.grad().clone());
     return values;
   };
-  const auto fast = run(torch::kFloat);   // linear() through the convolution (1024 rows)
+  const auto fast = run(torch::kFloat);   // linear() through oneDNN's sgemm
   const auto exact = run(torch::kDouble); // torch::nn::Linear in float64
   EXPECT_LT(relative_error(fast[0], exact[0]), 1e-5) << "total loss";
   for (size_t i = 1; i < fast.size(); ++i) EXPECT_LT(relative_error(fast[i], exact[i]), 1e-3) << "gradient " << i;
