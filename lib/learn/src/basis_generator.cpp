@@ -29,7 +29,7 @@ torch::Tensor BasisGeneratorImpl::forward(const torch::Tensor& uv) {
   for (size_t l = 0; l < kLayers; ++l) {
     if (takes_uv(l)) x = torch::cat({x, uv}, 1);
     x = linear(x, *layers[l]->as<torch::nn::Linear>());
-    if (l + 1 < kLayers) x = leaky(x);
+    if (l + 1 < kLayers) x = leaky_in_place(x);
   }
   return x;
 }

@@ -4,7 +4,7 @@
 
 namespace auvnet::learn {
 
-torch::Tensor leaky(const torch::Tensor& x) { return torch::leaky_relu(x, 0.02); }
+torch::Tensor leaky_in_place(torch::Tensor x) { return torch::leaky_relu_(x, 0.02); }
 
 ConditionedMlpImpl::ConditionedMlpImpl(int point_features, int code_features, int hidden, int layers, int out_features) {
   point_in = register_module("point_in", torch::nn::Linear(point_features, hidden));
@@ -15,8 +15,8 @@ ConditionedMlpImpl::ConditionedMlpImpl(int point_features, int code_features, in
 }
 
 torch::Tensor ConditionedMlpImpl::forward(const torch::Tensor& points, const torch::Tensor& code) {
-  torch::Tensor x = leaky(linear(points, *point_in) + code_in->forward(code.reshape({1, -1})));
-  for (const auto& layer : *hidden_layers) x = leaky(linear(x, *layer->as<torch::nn::Linear>()));
+  torch::Tensor x = leaky_in_place(linear(points, *point_in) + code_in->forward(code.reshape({1, -1})));
+  for (const auto& layer : *hidden_layers) x = leaky_in_place(linear(x, *layer->as<torch::nn::Linear>()));
   return linear(x, *out);
 }
 
