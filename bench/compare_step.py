@@ -73,17 +73,21 @@ def step_flops():
     return parts
 
 
-def onednn_sgemm(a, b, c):
-    """c = a b through oneDNN's sgemm (libdnnl, the library LibTorch loads), the call lib/learn's
-    linear() makes for fp32; None when oneDNN is not there."""
+def onednn_sgemm(a, b, c, transpose_a=False, transpose_b=False):
+    """A callable for c = op(a) op(b) through oneDNN's sgemm (libdnnl, the library LibTorch loads),
+    the call lib/learn's linear() makes for fp32; all three contiguous row-major matrices, op
+    transposing where asked. None when oneDNN is not there."""
     name = ctypes.util.find_library("dnnl")
     if not name:
         return None
     sgemm = ctypes.CDLL(name).dnnl_sgemm
     i64, f32, ptr = ctypes.c_int64, ctypes.c_float, ctypes.c_void_p
     sgemm.argtypes = [ctypes.c_char, ctypes.c_char, i64, i64, i64, f32, ptr, i64, ptr, i64, f32, ptr, i64]
-    m, k, n = a.size(0), a.size(1), b.size(1)
-    return lambda: sgemm(b"N", b"N", m, n, k, 1.0, a.data_ptr(), k, b.data_ptr(), n, 0.0, c.data_ptr(), n)
+    m, n = c.shape
+    k = a.size(0) if transpose_a else a.size(1)
+    flag = {False: b"N", True: b"T"}
+    return lambda: sgemm(flag[transpose_a], flag[transpose_b], m, n, k, 1.0, a.data_ptr(), a.size(1), b.data_ptr(),
+                         b.size(1), 0.0, c.data_ptr(), n)
 
 
 def matmul_peak(dtype, threads, size=2048, repeats=5):
