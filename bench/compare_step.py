@@ -103,16 +103,18 @@ def matmul_peak(dtype, threads, size=2048, repeats=5):
     sgemm = onednn_sgemm(a, b, torch.empty(size, size)) if dtype == torch.float32 else None
     if sgemm:
         routes["onednn-sgemm"] = sgemm
-    speeds = {}
-    for name, product in routes.items():
+    return {name: gflops(product, 2 * size ** 3, repeats) for name, product in routes.items()}
+
+
+def gflops(product, flops, repeats):
+    """GFLOP/s of a callable that does flops, the median of repeats calls after one warm-up."""
+    product()
+    times = []
+    for _ in range(repeats):
+        began = time.perf_counter()
         product()
-        times = []
-        for _ in range(repeats):
-            began = time.perf_counter()
-            product()
-            times.append(time.perf_counter() - began)
-        speeds[name] = 2 * size ** 3 / statistics.median(times) / 1e9
-    return speeds
+        times.append(time.perf_counter() - began)
+    return flops / statistics.median(times) / 1e9
 
 
 def run(command):

@@ -11,25 +11,13 @@ Set OPENBLAS_CORETYPE (e.g. SkylakeX) on CPUs that Debian's OpenBLAS 0.3.21 take
 Prescott, or the torch.mm column measures the misdetection rather than the BLAS.
 """
 import argparse
-import statistics
-import time
 
 import torch
 
-from compare_step import onednn_sgemm, openblas_core
+from compare_step import gflops, onednn_sgemm, openblas_core
 
 # (inputs, outputs) of the step's layers, most FLOPs first (lib/learn model_options.h defaults).
 SHAPES = [(1024, 1024), (1026, 1024), (512, 512), (1024, 128), (1024, 64)]
-
-
-def gflops(product, flops, repeats):
-    product()
-    times = []
-    for _ in range(repeats):
-        began = time.perf_counter()
-        product()
-        times.append(time.perf_counter() - began)
-    return flops / statistics.median(times) / 1e9
 
 
 def routes(rows, inputs, outputs):
