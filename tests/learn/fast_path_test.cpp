@@ -38,28 +38,42 @@ learn::ModelOptions wide_tiny_model() {
 TEST(FastPath, OnednnLinearMatchesLinear) {
   if (!learn::has_onednn_linear()) GTEST_SKIP() << "built without oneDNN";
   torch::manual_seed(1);
-  for (const bool with_bias : {true, false}) {
-    for (const int64_t rows : {1, 3, 1041}) {
-      torch::nn::Linear layer(torch::nn::LinearOptions(40, 24).bias(with_bias));
-      // A transposed (not contiguous) input, as a caller may hand in.
-      const torch::Tensor x = torch::randn({40, rows}).t();
-      const torch::Tensor upstream = torch::randn({rows, 24});
-      auto run = [&](bool sgemm) {
-        const torch::Tensor input = x.clone().requires_grad_();
-        layer->zero_grad();
-        const torch::Tensor y = sgemm ? learn::onednn_linear(input, layer->weight, layer->bias) : layer->forward(input);
-        (y * upstream).sum().backward();
-        std::vector<torch::Tensor> values{y.detach(), input.grad(), layer->weight.grad().clone()};
-        if (with_bias) values.push_back(layer->bias.grad().clone());
-        return values;
-      };
-      const auto fast = run(true), plain = run(false);
-      const char* names[] = {"output", "input gradient", "weight gradient", "bias gradient"};
-      for (size_t i = 0; i < fast.size(); ++i) {
-        EXPECT_EQ(fast[i].sizes(), plain[i].sizes()) << names[i] << ", " << rows << " rows";
-        EXPECT_LT(relative_error(fast[i], plain[i]), 1e-5) << names[i] << ", " << rows << " rows";
+  for (const learn::Activation activation : {learn::Activation::none, learn::Activation::leaky_relu}) {
+    for (const bool with_bias : {true, false}) {
+      for (const int64_t rows : {1, 3, 1041}) {
+        const std::string where = std::to_string(rows) + " rows, bias " + std::to_string(with_bias) + ", activation " +
+                                  std::to_string(static_cast<int>(activation));
+        const torch::Tensor w0 = torch::randn({24, 40}), b0 = torch::randn({24});
+        // A transposed (not contiguous) input, as a caller may hand in.
+        const torch::Tensor x = torch::randn({40, rows}).t();
+        const torch::Tensor upstream = torch::randn({rows, 24});
+        auto run = [&](bool onednn) {
+          const torch::Tensor input = x.clone().requires_grad_(), weight = w0.clone().requires_grad_();
+          const torch::Tensor bias_leaf = b0.clone().requires_grad_();
+          // A computed bias, as the conditioned MLP's first layer passes (bias + code term).
+          const torch::Tensor bias = with_bias ? bias_leaf * 2 : torch::Tensor();
+          torch::Tensor y;
+          if (onednn) {
+            y = learn::onednn_linear(input, weight, bias, activation);
+          } else {
+            y = torch::linear(input, weight, bias);
+            if (activation == learn::Activation::leaky_relu) y = torch::leaky_relu(y, learn::kLeakySlope);
+          }
+          (y * upstream).sum().backward();
+          std::vector<torch::Tensor> values{y.detach(), input.grad(), weight.grad()};
+          if (with_bias) values.push_back(bias_leaf.grad());
+          return values;
+        };
+        const auto fast = run(true), plain = run(false);
+        const char* names[] = {"output", "input gradient", "weight gradient", "bias gradient"};
+        for (size_t i = 0; i < fast.size(); ++i) {
+          ASSERT_TRUE(fast[i].defined()) << names[i] << ", " << where;
+          EXPECT_EQ(fast[i].sizes(), plain[i].sizes()) << names[i] << ", " << where;
+          EXPECT_LT(relative_error(fast[i], plain[i]), 1e-5) << names[i] << ", " << where;
+        }
+        EXPECT_TRUE(fast[0].is_contiguous());
+        if (activation == learn::Activation::leaky_relu) EXPECT_LT(fast[0].min().item<float>(), 0.0f) << "slope kept";
       }
-      EXPECT_TRUE(fast[0].is_contiguous());
     }
   }
 }

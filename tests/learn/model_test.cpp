@@ -52,8 +52,8 @@ TEST(Model, SplitFirstLayerEqualsTheConcatenatedInput) {
     joint->weight.copy_(torch::cat({mlp->point_in->weight, mlp->code_in->weight}, 1));
     joint->bias.copy_(mlp->point_in->bias);
   }
-  torch::Tensor x = learn::leaky_in_place(joint->forward(torch::cat({p, z.expand({7, 5})}, 1)));
-  x = learn::leaky_in_place(mlp->hidden_layers[0]->as<torch::nn::Linear>()->forward(x));
+  torch::Tensor x = torch::leaky_relu(joint->forward(torch::cat({p, z.expand({7, 5})}, 1)), 0.02);
+  x = torch::leaky_relu(mlp->hidden_layers[0]->as<torch::nn::Linear>()->forward(x), 0.02);
   EXPECT_TRUE(torch::allclose(mlp->out->forward(x), mlp->forward(p, z), 1e-5, 1e-6));
 }
 

@@ -1,7 +1,6 @@
 #include "auvnet/learn/basis_generator.h"
 
 #include "auvnet/learn/linear.h"
-#include "auvnet/learn/mlp.h"
 
 namespace auvnet::learn {
 
@@ -28,8 +27,7 @@ torch::Tensor BasisGeneratorImpl::forward(const torch::Tensor& uv) {
   torch::Tensor x = uv;
   for (size_t l = 0; l < kLayers; ++l) {
     if (takes_uv(l)) x = torch::cat({x, uv}, 1);
-    x = linear(x, *layers[l]->as<torch::nn::Linear>());
-    if (l + 1 < kLayers) x = leaky_in_place(x);
+    x = linear(x, *layers[l]->as<torch::nn::Linear>(), l + 1 < kLayers ? Activation::leaky_relu : Activation::none);
   }
   return x;
 }

@@ -4,8 +4,6 @@
 
 namespace auvnet::learn {
 
-torch::Tensor leaky_in_place(torch::Tensor x) { return torch::leaky_relu_(x, 0.02); }
-
 ConditionedMlpImpl::ConditionedMlpImpl(int point_features, int code_features, int hidden, int layers, int out_features) {
   point_in = register_module("point_in", torch::nn::Linear(point_features, hidden));
   code_in = register_module("code_in", torch::nn::Linear(torch::nn::LinearOptions(code_features, hidden).bias(false)));
@@ -15,8 +13,10 @@ ConditionedMlpImpl::ConditionedMlpImpl(int point_features, int code_features, in
 }
 
 torch::Tensor ConditionedMlpImpl::forward(const torch::Tensor& points, const torch::Tensor& code) {
-  torch::Tensor x = leaky_in_place(linear(points, *point_in) + code_in->forward(code.reshape({1, -1})));
-  for (const auto& layer : *hidden_layers) x = leaky_in_place(linear(x, *layer->as<torch::nn::Linear>()));
+  // The code's part of the first layer is one vector per shape: it joins the bias.
+  const torch::Tensor first_bias = point_in->bias + code_in->forward(code.reshape({1, -1})).reshape({-1});
+  torch::Tensor x = linear(points, point_in->weight, first_bias, Activation::leaky_relu);
+  for (const auto& layer : *hidden_layers) x = linear(x, *layer->as<torch::nn::Linear>(), Activation::leaky_relu);
   return linear(x, *out);
 }
 

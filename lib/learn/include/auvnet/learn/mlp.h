@@ -20,9 +20,4 @@ struct ConditionedMlpImpl : torch::nn::Module {
 };
 TORCH_MODULE(ConditionedMlp);
 
-// The reference's activation everywhere: LeakyReLU with slope 0.02, written over x (a product
-// nothing else holds), so the backward pass keeps one tensor per layer instead of two: the
-// reference-size step's peak RSS falls from 2189 to 1779 MiB (bench/train_step).
-torch::Tensor leaky_in_place(torch::Tensor x);
-
 }  // namespace auvnet::learn
