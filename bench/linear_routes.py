@@ -3,7 +3,8 @@
 g^T x) at the reference step's shapes, by each route LibTorch offers on a CPU, side by side in
 one run: torch.mm (the system BLAS), a 1x1 convolution over a channels-last view (oneDNN's
 convolution and its backward, what lib/learn's linear() used before) and oneDNN's sgemm (what
-it calls now). Prints GFLOP/s, medians of several repeats.
+it calls for the two gradients; its forward is a oneDNN matmul with the bias and LeakyReLU
+fused, measured at the step level by train_step). Prints GFLOP/s, medians of several repeats.
 
   linear_routes.py [--threads 2] [--rows 16384] [--repeats 5]
 

@@ -14,7 +14,7 @@ PACKAGES=(
   libcli11-dev libtomlplusplus-dev libspdlog-dev libfmt-dev nlohmann-json3-dev
   # learner: LibTorch runs its matrix products through libblas.so.3; the OpenMP OpenBLAS
   # is several times faster than the reference BLAS that is chosen otherwise. The MLPs' fp32
-  # products call oneDNN's sgemm (libdnnl-dev: the headers of the oneDNN LibTorch loads).
+  # layers call oneDNN (libdnnl-dev: the headers of the oneDNN LibTorch loads).
   libtorch-dev libopenblas0-openmp libdnnl-dev
   # tests: GoogleTest, and h5py to check that the reference PyTorch code can read our files
   libgtest-dev python3-h5py python3-numpy

@@ -32,7 +32,7 @@ target_include_directories(auvnet_learn PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_options(auvnet_learn PRIVATE -Wall -Wextra)
 target_link_libraries(auvnet_learn PUBLIC torch auvnet::common)
-# oneDNN's sgemm for the fp32 CPU products (src/linear.cpp): the library LibTorch already loads.
+# oneDNN's matmul and sgemm for the fp32 CPU layers (src/linear.cpp): the library LibTorch loads.
 find_path(ONEDNN_INCLUDE_DIR oneapi/dnnl/dnnl.h)
 find_library(ONEDNN_LIBRARY dnnl)
 if(ONEDNN_INCLUDE_DIR AND ONEDNN_LIBRARY)
@@ -40,7 +40,7 @@ if(ONEDNN_INCLUDE_DIR AND ONEDNN_LIBRARY)
   target_link_libraries(auvnet_learn PRIVATE ${ONEDNN_LIBRARY})
   target_compile_definitions(auvnet_learn PRIVATE AUVNET_HAVE_ONEDNN)
 elseif(AUVNET_LEARN_ONLY)
-  message(STATUS "oneDNN headers not found: fp32 CPU products go through torch::nn::Linear")
+  message(STATUS "oneDNN headers not found: fp32 CPU layers go through torch::linear")
 else()
   message(FATAL_ERROR "oneDNN not found (Debian 12: apt-get install libdnnl-dev)")
 endif()
