@@ -75,7 +75,7 @@ def step_flops():
 
 def onednn_sgemm(a, b, c, transpose_a=False, transpose_b=False):
     """A callable for c = op(a) op(b) through oneDNN's sgemm (libdnnl, the library LibTorch loads),
-    the call lib/learn's linear() makes for fp32; all three contiguous row-major matrices, op
+    the call lib/learn's linear() makes for its fp32 gradients; all three contiguous row-major matrices, op
     transposing where asked. None when oneDNN is not there."""
     name = ctypes.util.find_library("dnnl")
     if not name:
@@ -93,7 +93,7 @@ def onednn_sgemm(a, b, c, transpose_a=False, transpose_b=False):
 def matmul_peak(dtype, threads, size=2048, repeats=5):
     """GFLOP/s of a size^3 product by each of LibTorch's routes, {route: GFLOP/s}: torch.mm (the
     system BLAS for fp32, oneDNN for bf16), the same product as a 1x1 convolution over a
-    channels-last view (oneDNN) and, for fp32, oneDNN's sgemm (what lib/learn's linear() calls)."""
+    channels-last view (oneDNN) and, for fp32, oneDNN's sgemm (lib/learn's linear() gradients)."""
     torch.set_num_threads(threads)  # OpenMP's thread count, which oneDNN's sgemm reads too
     a = torch.randn(size, size).to(dtype)
     b = torch.randn(size, size).to(dtype)

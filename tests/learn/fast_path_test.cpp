@@ -1,6 +1,6 @@
-// The step's fast paths against straightforward ones: linear() (oneDNN's sgemm) against
-// torch::nn::Linear and against the whole model in float64 (which takes Linear), and the bf16 step
-// against the fp32 step.
+// The step's fast paths against straightforward ones: linear() (a oneDNN matmul forward, oneDNN
+// sgemm gradients) against torch::linear and against the whole model in float64 (which takes
+// torch::linear), and the bf16 step against the fp32 step.
 #include <gtest/gtest.h>
 
 #include "auvnet/learn/error.h"
@@ -112,8 +112,8 @@ TEST(FastPath, ModelLossesAndGradientsMatchFloat64) {
     for (const torch::Tensor& p : model->parameters()) values.push_back(p.grad().clone());
     return values;
   };
-  const auto fast = run(torch::kFloat);   // linear() through oneDNN's sgemm
-  const auto exact = run(torch::kDouble); // torch::nn::Linear in float64
+  const auto fast = run(torch::kFloat);   // linear() through oneDNN
+  const auto exact = run(torch::kDouble); // torch::linear in float64
   EXPECT_LT(relative_error(fast[0], exact[0]), 1e-5) << "total loss";
   for (size_t i = 1; i < fast.size(); ++i) EXPECT_LT(relative_error(fast[i], exact[i]), 1e-3) << "gradient " << i;
 }
