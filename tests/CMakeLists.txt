@@ -94,10 +94,13 @@ target_compile_definitions(texture_tests PRIVATE AUVNET_SHARED_DATA_DIR="${AUVNE
 target_link_libraries(texture_tests PRIVATE auvnet::texture auvnet::geometry opencv_core GTest::gtest GTest::gtest_main)
 gtest_discover_tests(texture_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} DISCOVERY_TIMEOUT 60)
 
-# Evaluation: IoU, label transfer images, UV distortion and overlap with known answers.
+# Evaluation: IoU, label transfer (images, nearest points, every one-shot method), UV distortion and
+# overlap with known answers.
 add_executable(eval_tests
   eval/iou_test.cpp
   eval/labels_test.cpp
+  eval/one_shot_test.cpp
+  eval/point_transfer_test.cpp
   eval/uv_distortion_test.cpp
   eval/uv_overlap_test.cpp
   geometry/test_meshes.cpp

@@ -13,7 +13,8 @@
 namespace eval = auvnet::eval;
 
 int main(int argc, char** argv) {
-  CLI::App app{"Evaluates a run: one-shot part segmentation IoU (learned, prior-only, nearest neighbour) over "
+  CLI::App app{"Evaluates a run: one-shot part segmentation IoU (learned, learned-uv, prior-only, nearest neighbour, "
+               "nearest in the unit box) over "
                "exemplars, and the distortion, overlap and texel utilisation of its aligned UV maps."};
   eval::EvalOptions options;
   std::filesystem::path json_out, markdown_out;
@@ -34,7 +35,11 @@ int main(int argc, char** argv) {
   app.add_option("--overlap-distance", options.shape.overlap_distance, "Points farther apart than this share no texel")
       ->capture_default_str();
   app.add_option("--threads", options.threads, "CPU threads for LibTorch")->capture_default_str();
-  app.add_option("--images", options.images, "Write each exemplar's label images (PNG) into this folder");
+  app.add_option("--images", options.images, "Write each exemplar's label images (PNG) into this folder, and for "
+                                             "each exemplar and diagnosed shape a sheet of where each method is right");
+  app.add_option("--diagnose", options.diagnose, "Shapes (names) to diagnose with --images; default: the first "
+                                                 "--diagnose-count shapes that are no exemplar")->delimiter(',');
+  app.add_option("--diagnose-count", options.diagnose_count, "How many shapes to diagnose by default")->capture_default_str();
   app.add_option("--json", json_out, "Write the full report here");
   app.add_option("--markdown", markdown_out, "Write the tables here (they are printed as well)");
   CLI11_PARSE(app, argc, argv);

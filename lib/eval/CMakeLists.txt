@@ -4,12 +4,15 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(nlohmann_json CONFIG REQUIRED)
 find_package(nanoflann CONFIG REQUIRED)
 add_library(auvnet_eval SHARED
+  src/diagnosis.cpp
   src/eval_run.cpp
   src/iou.cpp
   src/label_images.cpp
   src/nearest.cpp
   src/one_shot.cpp
   src/part_labels.cpp
+  src/point_transfer.cpp
+  src/point_views.cpp
   src/shape_eval.cpp
   src/uv_distortion.cpp
   src/uv_overlap.cpp

@@ -3,13 +3,16 @@
 #include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
-#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 #include <set>
 
 #include "auvnet/common/random.h"
+#include "auvnet/eval/diagnosis.h"
 #include "auvnet/eval/error.h"
+#include "auvnet/eval/point_views.h"
 #include "auvnet/geometry/atomic_file.h"
 #include "auvnet/geometry/dataset.h"
+#include "auvnet/geometry/export.h"
 #include "auvnet/texture/chart_frames.h"
 
 namespace auvnet::eval {
@@ -23,15 +26,19 @@ fs::path labels_file(const EvalOptions& options, const geometry::ManifestEntry& 
                                     : options.labels_dir / (entry.name + ".json");
 }
 
+// Throws "WHAT 'NAME' is not a labelled shape of the dataset" for a name not in `labelled`.
+void check_labelled(const std::vector<std::string>& names, const std::vector<std::string>& labelled, const std::string& what) {
+  for (const std::string& name : names) {
+    if (std::find(labelled.begin(), labelled.end(), name) == labelled.end()) {
+      throw EvalError(what + " '" + name + "' is not a labelled shape of the dataset");
+    }
+  }
+}
+
 // The exemplars' names: as given (checked), or drawn with the seed from the labelled shapes.
 std::set<std::string> choose_exemplars(const EvalOptions& options, const std::vector<std::string>& labelled) {
-  std::set<std::string> chosen;
-  for (const std::string& name : options.exemplars) {
-    if (std::find(labelled.begin(), labelled.end(), name) == labelled.end()) {
-      throw EvalError("exemplar '" + name + "' is not a labelled shape of the dataset");
-    }
-    chosen.insert(name);
-  }
+  check_labelled(options.exemplars, labelled, "exemplar");
+  std::set<std::string> chosen(options.exemplars.begin(), options.exemplars.end());
   if (!chosen.empty()) return chosen;
   std::vector<std::string> pool = labelled;
   Random random(options.shape.seed);
@@ -65,19 +72,34 @@ double median(std::vector<double> values) {
   return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
 }
 
-// DIR/EXEMPLAR-METHOD-chart-K.png: labels in fixed colours (part 0 grey, 1 blue, 2 orange, ...).
+// A BGR image as a PNG, atomically.
+void write_png(const fs::path& file, const cv::Mat& bgr) {
+  cv::Mat rgba;
+  cv::cvtColor(bgr, rgba, cv::COLOR_BGR2RGBA);
+  geometry::write_png_rgba(file, rgba);
+}
+
+// DIR/EXEMPLAR-METHOD-chart-K.png: labels in fixed colours (part_colour), black where no label.
 void write_label_pngs(const fs::path& dir, const std::string& exemplar, const std::string& method, const LabelImages& images) {
-  static const cv::Vec3b palette[] = {{160, 160, 160}, {220, 120, 40}, {40, 140, 240}, {80, 200, 80}, {200, 80, 200}};
-  fs::create_directories(dir);
   for (size_t k = 0; k < images.images.size(); ++k) {
     const cv::Mat& labels = images.images[k];
     cv::Mat bgr(labels.size(), CV_8UC3, cv::Scalar(0, 0, 0));
     for (int r = 0; r < labels.rows; ++r)
       for (int c = 0; c < labels.cols; ++c)
-        if (labels.at<int>(r, c) >= 0) bgr.at<cv::Vec3b>(r, c) = palette[labels.at<int>(r, c) % 5];
-    const fs::path file = dir / (exemplar + "-" + method + "-chart-" + std::to_string(k) + ".png");
-    if (!cv::imwrite(file.string(), bgr)) throw EvalError(file.string() + ": cannot write the label image");
+        if (labels.at<int>(r, c) >= 0) bgr.at<cv::Vec3b>(r, c) = part_colour(labels.at<int>(r, c));
+    write_png(dir / (exemplar + "-" + method + "-chart-" + std::to_string(k) + ".png"), bgr);
   }
+}
+
+// The shapes to diagnose: as given (checked), else the first `count` of `names` that are no exemplar.
+std::vector<std::string> choose_diagnosed(const EvalOptions& options, const std::vector<std::string>& names,
+                                          const std::set<std::string>& exemplars) {
+  check_labelled(options.diagnose, names, "shape to diagnose");
+  if (!options.diagnose.empty()) return options.diagnose;
+  std::vector<std::string> chosen;
+  for (const std::string& name : names)
+    if (!exemplars.count(name) && static_cast<int>(chosen.size()) < options.diagnose_count) chosen.push_back(name);
+  return chosen;
 }
 
 std::string format(const char* pattern, double a, double b = 0) {
@@ -115,6 +137,8 @@ EvalReport evaluate_run(const EvalOptions& options, const EvalCallbacks& callbac
   std::vector<std::string> names;
   for (const auto& entry : entries) names.push_back(entry.name);
   const std::set<std::string> exemplars = choose_exemplars(options, names);
+  const std::vector<std::string> diagnosed = options.images.empty() ? std::vector<std::string>{}
+                                                                    : choose_diagnosed(options, names, exemplars);
 
   std::vector<ShapeEval> shapes;
   EvalReport report;
@@ -133,9 +157,16 @@ EvalReport evaluate_run(const EvalOptions& options, const EvalCallbacks& callbac
     if (!exemplars.count(shapes[i].name)) continue;
     say("scoring exemplar " + shapes[i].name);
     report.exemplars.push_back(score_exemplar(shapes, i, mapper.charts(), prior_frame, options.shape.label_size));
-    if (!options.images.empty()) {
-      write_label_pngs(options.images, shapes[i].name, "learned", report.exemplars.back().learned_labels);
-      write_label_pngs(options.images, shapes[i].name, "prior", report.exemplars.back().prior_labels);
+    if (options.images.empty()) continue;
+    fs::create_directories(options.images);
+    const ExemplarLabels& labels = report.exemplars.back().labels;
+    write_label_pngs(options.images, shapes[i].name, "learned", labels.learned);
+    write_label_pngs(options.images, shapes[i].name, "prior", labels.prior);
+    for (const std::string& name : diagnosed) {
+      const auto target = std::find_if(shapes.begin(), shapes.end(), [&](const ShapeEval& s) { return s.name == name; });
+      if (target->name == shapes[i].name) continue;
+      write_png(options.images / ("diagnosis-" + shapes[i].name + "-to-" + name + ".png"),
+                diagnosis_sheet(shapes[i], labels, *target));
     }
   }
   return report;
@@ -162,14 +193,27 @@ std::string report_markdown(const EvalReport& report) {
     }
     md += "\n";
   }
-  md += "\nPer exemplar, mean IoU over the other shapes:\n\n| exemplar |";
+  md += "\nPer exemplar, mean IoU over the other shapes (± spread over those shapes):\n\n| exemplar |";
   for (Method method : kMethods) md += " " + method_name(method) + " |";
-  md += "\n|---|---|---|---|\n";
+  md += "\n|---|";
+  for (size_t m = 0; m < std::size(kMethods); ++m) md += "---|";
+  md += "\n";
   for (const auto& e : report.exemplars) {
     md += "| " + e.exemplar + " |";
-    for (double v : e.mean) md += format(" %.3f |", v);
+    for (const auto& values : e.shape_mean) {
+      const auto [mean, spread] = mean_spread(values);
+      md += format(" %.3f ± %.3f |", mean, spread);
+    }
     md += "\n";
   }
+  md += "| all (± spread over exemplars) |";
+  for (size_t m = 0; m < std::size(kMethods); ++m) {
+    std::vector<double> values;
+    for (const auto& e : report.exemplars) values.push_back(e.mean[m]);
+    const auto [mean, spread] = mean_spread(values);
+    md += format(" %.3f ± %.3f |", mean, spread);
+  }
+  md += "\n";
 
   // UV quality: medians (and means) over the shapes of each shape's figure.
   const size_t charts = report.shapes.empty() ? 0 : report.shapes.front().quality.utilisation_per_chart.size();

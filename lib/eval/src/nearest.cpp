@@ -1,6 +1,7 @@
 #include "nearest.h"
 
 #include <nanoflann.hpp>
+#include <string>
 
 #include "auvnet/eval/error.h"
 
@@ -8,10 +9,12 @@ namespace auvnet::eval {
 
 namespace {
 
-using RowPoints = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;
+template <int Dim>
+using RowPoints = Eigen::Matrix<double, Eigen::Dynamic, Dim, Eigen::RowMajor>;
 
+template <int Dim>
 struct Adaptor {
-  const RowPoints& points;
+  const RowPoints<Dim>& points;
   size_t kdtree_get_point_count() const { return static_cast<size_t>(points.rows()); }
   double kdtree_get_pt(size_t index, size_t dim) const {
     return points(static_cast<Eigen::Index>(index), static_cast<Eigen::Index>(dim));
@@ -20,32 +23,46 @@ struct Adaptor {
   bool kdtree_get_bbox(Box&) const { return false; }
 };
 
-using KdTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, Adaptor>, Adaptor, 3,
+template <int Dim>
+using KdTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, Adaptor<Dim>>, Adaptor<Dim>, Dim,
                                                    std::uint32_t>;
 
 }  // namespace
 
-struct NearestPoints::Tree {
-  RowPoints points;
-  Adaptor adaptor{points};
-  KdTree tree;
+template <int Dim>
+struct NearestPointsIn<Dim>::Tree {
+  RowPoints<Dim> points;
+  Adaptor<Dim> adaptor{points};
+  KdTree<Dim> tree;
   explicit Tree(const Eigen::MatrixXd& p)
-      : points(p), tree(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(16)) {}
+      : points(p), tree(Dim, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(16)) {}
 };
 
-NearestPoints::NearestPoints(const Eigen::MatrixXd& points) {
-  if (points.cols() != 3 || points.rows() == 0) throw EvalError("nearest-point search needs a non-empty #P by 3 set");
+template <int Dim>
+NearestPointsIn<Dim>::NearestPointsIn(const Eigen::MatrixXd& points) {
+  if (points.cols() != Dim || points.rows() == 0) {
+    throw EvalError("nearest-point search needs a non-empty #P by " + std::to_string(Dim) + " set");
+  }
   tree_ = std::make_unique<Tree>(points);
 }
 
-NearestPoints::~NearestPoints() = default;
+template <int Dim>
+NearestPointsIn<Dim>::NearestPointsIn(NearestPointsIn&&) noexcept = default;
+template <int Dim>
+NearestPointsIn<Dim>& NearestPointsIn<Dim>::operator=(NearestPointsIn&&) noexcept = default;
+template <int Dim>
+NearestPointsIn<Dim>::~NearestPointsIn() = default;
 
-Eigen::Index NearestPoints::nearest(const Eigen::Vector3d& query, double* squared_distance) const {
+template <int Dim>
+Eigen::Index NearestPointsIn<Dim>::nearest(const Point& query, double* squared_distance) const {
   std::uint32_t index = 0;
   double distance = 0;
   tree_->tree.knnSearch(query.data(), 1, &index, &distance);
   if (squared_distance) *squared_distance = distance;
   return static_cast<Eigen::Index>(index);
 }
+
+template class NearestPointsIn<2>;
+template class NearestPointsIn<3>;
 
 }  // namespace auvnet::eval

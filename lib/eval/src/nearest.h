@@ -1,20 +1,29 @@
 #pragma once
-// Nearest-point queries in 3D (a nanoflann k-d tree), private to the evaluation layer.
+// Nearest-point queries in 2D or 3D (a nanoflann k-d tree), private to the evaluation layer.
 #include <Eigen/Core>
 #include <memory>
 
 namespace auvnet::eval {
 
-class NearestPoints {
+template <int Dim>
+class NearestPointsIn {
  public:
-  explicit NearestPoints(const Eigen::MatrixXd& points);  // #P by 3, copied
-  ~NearestPoints();
+  using Point = Eigen::Matrix<double, Dim, 1>;
+  explicit NearestPointsIn(const Eigen::MatrixXd& points);  // #P by Dim, copied
+  NearestPointsIn(NearestPointsIn&&) noexcept;
+  NearestPointsIn& operator=(NearestPointsIn&&) noexcept;
+  ~NearestPointsIn();
   // The index of the point nearest `query` and its squared distance.
-  Eigen::Index nearest(const Eigen::Vector3d& query, double* squared_distance = nullptr) const;
+  Eigen::Index nearest(const Point& query, double* squared_distance = nullptr) const;
 
  private:
   struct Tree;
   std::unique_ptr<Tree> tree_;
 };
+
+using NearestPoints = NearestPointsIn<3>;
+using NearestPoints2d = NearestPointsIn<2>;
+extern template class NearestPointsIn<2>;
+extern template class NearestPointsIn<3>;
 
 }  // namespace auvnet::eval

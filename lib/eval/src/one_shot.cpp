@@ -5,15 +5,17 @@
 #include "auvnet/eval/error.h"
 #include "auvnet/eval/iou.h"
 #include "auvnet/eval/label_images.h"
-#include "nearest.h"
+#include "auvnet/eval/point_transfer.h"
 
 namespace auvnet::eval {
 
 std::string method_name(Method method) {
   switch (method) {
     case Method::learned: return "learned";
+    case Method::learned_uv: return "learned-uv";
     case Method::prior: return "prior";
     case Method::nearest: return "nearest";
+    case Method::nearest_box: return "nearest-box";
   }
   return "?";
 }
@@ -42,14 +44,12 @@ texture::ChartFrames prior_frames(const std::vector<ShapeEval>& shapes, int char
   return frames;
 }
 
-ExemplarScores score_exemplar(const std::vector<ShapeEval>& shapes, size_t exemplar, int charts,
-                              const texture::ChartFrames& prior_frame, int label_size) {
-  const ShapeEval& e = shapes.at(exemplar);
+ExemplarLabels prepare_exemplar(const ShapeEval& e, int charts, const texture::ChartFrames& prior_frame, int label_size) {
   if (e.face_labels.size() == 0) throw EvalError("exemplar " + e.name + " was prepared without its mesh");
   const geometry::Mesh& mesh = e.aligned.mesh;
-  const int parts = static_cast<int>(e.part_names.size());
-
-  const LabelImages learned = rasterise_labels(mesh.V, mesh.F, mesh.UV, mesh.FUV, mesh.FM, e.face_labels, charts, label_size);
+  ExemplarLabels labels;
+  labels.prior_frame = prior_frame;
+  labels.learned = rasterise_labels(mesh.V, mesh.F, mesh.UV, mesh.FUV, mesh.FM, e.face_labels, charts, label_size);
   // A vertex of faces in both charts takes one texture coordinate per chart: index them per chart.
   Eigen::MatrixXd prior_uv_by_chart(e.prior_vertex_uv.rows() * charts, 2);
   for (int k = 0; k < charts; ++k)
@@ -57,12 +57,38 @@ ExemplarScores score_exemplar(const std::vector<ShapeEval>& shapes, size_t exemp
       prior_uv_by_chart.row(k * e.prior_vertex_uv.rows() + v) = prior_frame.to_texture(k, e.prior_vertex_uv.row(v).transpose()).transpose();
   Eigen::MatrixXi prior_fuv = mesh.F;
   for (Eigen::Index f = 0; f < mesh.F.rows(); ++f) prior_fuv.row(f).array() += e.prior_face_chart[f] * static_cast<int>(e.prior_vertex_uv.rows());
-  const LabelImages prior = rasterise_labels(mesh.V, mesh.F, prior_uv_by_chart, prior_fuv, e.prior_face_chart, e.face_labels,
-                                             charts, label_size);
-  const NearestPoints exemplar_points(e.points);
+  labels.prior = rasterise_labels(mesh.V, mesh.F, prior_uv_by_chart, prior_fuv, e.prior_face_chart, e.face_labels, charts,
+                                  label_size);
+  return labels;
+}
 
+Eigen::VectorXi carry_labels(Method method, const ShapeEval& e, const ExemplarLabels& labels, const ShapeEval& t) {
+  const Eigen::Index n = t.points.rows();
+  Eigen::VectorXi predicted(n);
+  switch (method) {
+    case Method::learned:
+      for (Eigen::Index i = 0; i < n; ++i) predicted[i] = labels.learned.at(t.learned_chart[i], t.learned_tex.row(i).transpose());
+      return predicted;
+    case Method::learned_uv: return chart_nearest_labels(e.learned_chart, e.learned_tex, e.truth, t.learned_chart, t.learned_tex);
+    case Method::prior:
+      for (Eigen::Index i = 0; i < n; ++i) {
+        const int k = t.prior_chart[i];
+        predicted[i] = labels.prior.at(k, labels.prior_frame.to_texture(k, t.prior_uv.row(i).transpose()));
+      }
+      return predicted;
+    case Method::nearest: return nearest_labels(e.points, e.truth, t.points);
+    case Method::nearest_box: return nearest_labels(unit_box(e.points), e.truth, unit_box(t.points));
+  }
+  throw EvalError("carry_labels: an unknown method");
+}
+
+ExemplarScores score_exemplar(const std::vector<ShapeEval>& shapes, size_t exemplar, int charts,
+                              const texture::ChartFrames& prior_frame, int label_size) {
+  const ShapeEval& e = shapes.at(exemplar);
+  const int parts = static_cast<int>(e.part_names.size());
   ExemplarScores scores;
   scores.exemplar = e.name;
+  scores.labels = prepare_exemplar(e, charts, prior_frame, label_size);
   const size_t methods = std::size(kMethods);
   scores.shape_mean.assign(methods, {});
   std::vector<std::vector<double>> part_sum(methods, std::vector<double>(static_cast<size_t>(parts), 0));
@@ -72,17 +98,7 @@ ExemplarScores score_exemplar(const std::vector<ShapeEval>& shapes, size_t exemp
     const ShapeEval& t = shapes[s];
     if (t.part_names != e.part_names) throw EvalError(t.name + ": its part names differ from the exemplar " + e.name + "'s");
     for (size_t m = 0; m < methods; ++m) {
-      Eigen::VectorXi predicted(t.points.rows());
-      for (Eigen::Index i = 0; i < t.points.rows(); ++i) {
-        switch (kMethods[m]) {
-          case Method::learned: predicted[i] = learned.at(t.learned_chart[i], t.learned_tex.row(i).transpose()); break;
-          case Method::prior:
-            predicted[i] = prior.at(t.prior_chart[i], prior_frame.to_texture(t.prior_chart[i], t.prior_uv.row(i).transpose()));
-            break;
-          case Method::nearest: predicted[i] = e.truth[exemplar_points.nearest(t.points.row(i).transpose())]; break;
-        }
-      }
-      const PartIou iou = part_iou(t.truth, predicted, parts);
+      const PartIou iou = part_iou(t.truth, carry_labels(kMethods[m], e, scores.labels, t), parts);
       if (std::isnan(iou.mean)) continue;  // a shape with no labelled point
       scores.shape_mean[m].push_back(iou.mean);
       for (size_t p = 0; p < static_cast<size_t>(parts); ++p) {
@@ -92,8 +108,6 @@ ExemplarScores score_exemplar(const std::vector<ShapeEval>& shapes, size_t exemp
       }
     }
   }
-  scores.learned_labels = learned;
-  scores.prior_labels = prior;
   for (size_t m = 0; m < methods; ++m) {
     double sum = 0;
     for (double v : scores.shape_mean[m]) sum += v;

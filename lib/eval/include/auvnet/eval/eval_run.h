@@ -23,7 +23,10 @@ struct EvalOptions {
   std::vector<std::string> shapes;     // empty: every shape of the dataset
   ShapeEvalOptions shape;
   int threads = 1;                     // LibTorch intra-op threads
-  std::filesystem::path images;        // when set: each exemplar's label images as PNGs here
+  std::filesystem::path images;        // when set: each exemplar's label images as PNGs here, and
+                                       // the diagnosis sheets (diagnosis.h) of the `diagnose` shapes
+  std::vector<std::string> diagnose;   // empty: the first `diagnose_count` shapes that are no exemplar
+  int diagnose_count = 3;
 };
 
 struct ShapeSummary {
@@ -48,7 +51,7 @@ struct EvalCallbacks {
 EvalReport evaluate_run(const EvalOptions& options, const EvalCallbacks& callbacks);
 
 // The report's tables in Markdown: IoU (mean and spread over exemplars, per part and mean) for
-// the three methods side by side; UV quality summarised over shapes and per shape.
+// every method of kMethods side by side; UV quality summarised over shapes and per shape.
 std::string report_markdown(const EvalReport& report);
 
 // The whole report (every per-shape and per-exemplar figure) as JSON.
