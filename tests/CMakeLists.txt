@@ -9,6 +9,7 @@ add_executable(learn_tests
   learn/align2d_frequency_test.cpp
   learn/align2d_trainer_test.cpp
   learn/batch_test.cpp
+  learn/chart_usage_test.cpp
   learn/fast_path_test.cpp
   learn/losses_test.cpp
   learn/model_test.cpp
@@ -33,6 +34,7 @@ add_executable(geometry_tests
   geometry/import_test.cpp
   geometry/neighbours_test.cpp
   geometry/preprocess_test.cpp
+  geometry/prior_cars_test.cpp
   geometry/prior_chairs_test.cpp
   geometry/prior_test.cpp
   geometry/sample_test.cpp

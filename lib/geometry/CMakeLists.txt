@@ -28,6 +28,7 @@ add_library(auvnet_geometry SHARED
   src/preprocess_batch.cpp
   src/prior.cpp
   src/prior_chairs.cpp
+  src/prior_cars.cpp
   src/sample.cpp
   src/shape_mesh.cpp
   src/shape_sources.cpp

@@ -5,6 +5,7 @@ add_library(auvnet_learn SHARED
   src/auv_net.cpp
   src/basis_generator.cpp
   src/batch.cpp
+  src/chart_usage.cpp
   src/cpu_allocator.cpp
   src/encoder.cpp
   src/linear.cpp

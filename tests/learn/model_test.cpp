@@ -41,6 +41,22 @@ TEST(Model, ChairMaskerGivesFourMasksSummingToOne) {
   EXPECT_TRUE(torch::allclose(m_n * m_p, masks.select(1, 0), 1e-5, 1e-6));
 }
 
+TEST(Model, SoftmaxMaskerGivesOneMaskPerGenerator) {
+  torch::manual_seed(3);
+  learn::ModelOptions options = auvnet::test::tiny_model(16);
+  options.masker = learn::MaskerKind::softmax;
+  options.generators = {{16, 4}, {16, 4}, {8, 2}};
+  learn::AuvNet net(options);
+  const learn::ShapeCode code = net->encode(torch::rand({5, 16, 16, 16}));
+  const torch::Tensor masks = net->forward(code, torch::rand({300, 3}) - 0.5, torch::randn({300, 3})).masks;
+  ASSERT_EQ(masks.size(1), 3);
+  EXPECT_TRUE(torch::allclose(masks.sum(1), torch::ones({300}), 1e-5, 1e-6));
+  // The zero last bias and small inputs: every chart starts near 1 / 3, none is favoured.
+  EXPECT_NEAR(masks.mean().item<float>(), 1.0f / 3.0f, 1e-5);
+  options.generators = {{16, 4}};
+  EXPECT_THROW(learn::AuvNet{options}, learn::LearnError);
+}
+
 TEST(Model, SplitFirstLayerEqualsTheConcatenatedInput) {
   torch::manual_seed(2);
   learn::ConditionedMlp mlp(3, 5, 16, 2, 2);

@@ -43,3 +43,26 @@ TEST(Schedule, InvalidSchedulesAreRejected) {
   EXPECT_THROW((learn::Schedule{{{2, {}, 3}}}).validate(), learn::LearnError);
   EXPECT_THROW((learn::Schedule{{{2, {1, -1, 1, 1, 0}, -1}}}).validate(), learn::LearnError);
 }
+
+TEST(Schedule, ThePriorGetsItsMinimumOfSteps) {
+  // 5 cars at a tenth of the schedule: 1 prior epoch is 5 steps; 200 steps need 40 epochs.
+  const learn::Schedule s = shapenet_cars().scaled(0.1).with_min_prior_steps(200, 5);
+  EXPECT_EQ(s.stages[0].prior_epochs, 40);
+  EXPECT_EQ(s.stages[0].epochs, 40);                 // the stage holds its prior
+  EXPECT_EQ(s.stages[1].epochs, 4);                  // later stages untouched
+  EXPECT_EQ(s.weights_at(39).prior, 1);
+  EXPECT_EQ(s.weights_at(40).prior, 0);
+  // Enough steps already (47 cars x 5 epochs): unchanged.
+  EXPECT_EQ(shapenet_cars().with_min_prior_steps(200, 47).stages[0].prior_epochs, 5);
+  EXPECT_EQ(shapenet_cars().with_min_prior_steps(200, 47).total_epochs(), 200);
+  EXPECT_THROW(shapenet_cars().with_min_prior_steps(200, 0), learn::LearnError);
+}
+
+TEST(Schedule, EndsOfStages) {
+  const learn::Schedule s = shapenet_cars();
+  EXPECT_TRUE(s.ends_stage(19));
+  EXPECT_FALSE(s.ends_stage(20));
+  EXPECT_TRUE(s.ends_stage(59));
+  EXPECT_TRUE(s.ends_stage(199));
+  EXPECT_FALSE(s.ends_stage(0));
+}

@@ -9,7 +9,9 @@
 #include <Eigen/Core>
 
 #include "auvnet/geometry/error.h"
+#include "prior_cars.h"
 #include "prior_chairs.h"
+#include "prior_check.h"
 
 namespace auvnet::geometry {
 
@@ -103,6 +105,13 @@ const std::vector<Prior>& prior_table() {
       {"vdrift-cars", 2, "(x, z)",
        "the shapenet-cars rule: front chart if p_y > 0 or n_y > -0.5 (cars face +x, up +y)",
        &two_chart_prior<shapenet_car_front, kX, kZ>},
+      // Beyond the paper: cars in the ShapeNet frame with a chart per side (prior_cars.h).
+      {"cars-band-sides", 4,
+       "band: (arc length over the profile, -z); sides: (x, y) and (-x, y); bottom: (x, z); all on the "
+       "shape's box scaled to a typical car's",
+       "side charts if |n_z| > 0.5 (by the sign of p_z), bottom if n_y < -0.5 below the middle, the band "
+       "otherwise (cars face +x, up +y)",
+       &car_band_prior},
   };
   return table;
 }

@@ -10,12 +10,9 @@
 #include <string>
 
 #include "auvnet/geometry/prior.h"
+#include "prior_check.h"
 
 namespace auvnet::geometry {
-
-// Throws GeometryError naming `shape` unless the cloud has one normal per point and every
-// position and normal is finite (a prior never turns bad input into NaN targets).
-void check_prior_input(const PointCloud& cloud, const std::string& shape);
 
 // p_seat^y: the highest point in the column 0 < x < 0.1, -0.05 < z < 0.05 (strict bounds).
 //   cloud  #P points of a chair facing +x, up +y, in the unit cube

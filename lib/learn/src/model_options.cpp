@@ -6,6 +6,25 @@
 
 namespace auvnet::learn {
 
+const char* masker_name(MaskerKind kind) {
+  switch (kind) {
+    case MaskerKind::two_charts: return "two-charts";
+    case MaskerKind::chair: return "chair";
+    case MaskerKind::softmax: return "softmax";
+  }
+  return "?";
+}
+
+bool masker_from_name(const std::string& name, MaskerKind* kind) {
+  for (MaskerKind k : {MaskerKind::two_charts, MaskerKind::chair, MaskerKind::softmax}) {
+    if (name == masker_name(k)) {
+      *kind = k;
+      return true;
+    }
+  }
+  return false;
+}
+
 int ModelOptions::coefficient_count() const {
   int count = 0;
   for (const GeneratorOptions& g : generators) count += g.bases * 9;
@@ -28,6 +47,7 @@ void ModelOptions::validate() const {
   for (const GeneratorOptions& g : generators) require(g.width > 0 && g.bases > 0, "generator width and bases must be positive");
   if (masker == MaskerKind::two_charts) require(generators.size() == 2, "a two-chart masker needs exactly 2 generators");
   if (masker == MaskerKind::chair) require(generators.size() == 4, "the chair masker needs exactly 4 generators");
+  if (masker == MaskerKind::softmax) require(generators.size() >= 2, "a softmax masker needs at least 2 generators");
 }
 
 }  // namespace auvnet::learn

@@ -1,5 +1,6 @@
 #include "auvnet/learn/schedule.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -42,6 +43,27 @@ Schedule Schedule::scaled(double f) const {
     if (s.prior_epochs >= 0) s.prior_epochs = std::min(s.epochs, scale(s.prior_epochs));
   }
   return out;
+}
+
+Schedule Schedule::with_min_prior_steps(int min_steps, int steps_per_epoch) const {
+  if (steps_per_epoch < 1) throw LearnError("the prior's minimum needs at least one step per epoch");
+  const int epochs = (std::max(0, min_steps) + steps_per_epoch - 1) / steps_per_epoch;
+  Schedule out = *this;
+  for (Stage& s : out.stages) {
+    if (s.prior_epochs < 0 || s.weights.prior <= 0 || s.prior_epochs >= epochs) continue;
+    s.prior_epochs = epochs;
+    s.epochs = std::max(s.epochs, epochs);
+  }
+  return out;
+}
+
+bool Schedule::ends_stage(int epoch) const {
+  int end = 0;
+  for (const Stage& s : stages) {
+    end += s.epochs;
+    if (epoch == end - 1) return true;
+  }
+  return false;
 }
 
 void Schedule::validate() const {

@@ -90,7 +90,14 @@ FitResult fit(const FitOptions& o, const FitCallbacks& callbacks) {
   check_training_set(shapes, preset.model, settings.dataset);
   TrainingOptions training = preset.training;
   training.seed = settings.seed;
-  Trainer trainer(preset.model, training, preset.schedule.scaled(settings.epochs_scale), std::move(shapes), o.device);
+  const Schedule scaled = preset.schedule.scaled(settings.epochs_scale);
+  const Schedule schedule = scaled.with_min_prior_steps(training.min_prior_steps, static_cast<int>(shapes.size()));
+  if (schedule.stages.front().prior_epochs != scaled.stages.front().prior_epochs) {
+    say("the prior runs " + std::to_string(schedule.stages.front().prior_epochs) + " epochs instead of " +
+        std::to_string(scaled.stages.front().prior_epochs) + ": at least " + std::to_string(training.min_prior_steps) +
+        " steps (min_prior_steps) to split the charts");
+  }
+  Trainer trainer(preset.model, training, schedule, std::move(shapes), o.device);
   const fs::path log = o.run / "losses.jsonl";
   if (o.resume) {
     trainer.load(checkpoint_file(o.run));

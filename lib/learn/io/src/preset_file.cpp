@@ -107,10 +107,9 @@ void read_model(const TableReader& t, ModelOptions& m) {
   t.integer("uv_mapper_layers", m.uv_mapper_layers, 1);
   t.integer("masker_width", m.masker_width, 1);
   t.integer("masker_layers", m.masker_layers, 1);
-  std::string masker = m.masker == MaskerKind::chair ? "chair" : "two-charts";
+  std::string masker = masker_name(m.masker);
   t.text("masker", masker);
-  if (masker != "two-charts" && masker != "chair") t.fail("'masker' must be \"two-charts\" or \"chair\"");
-  m.masker = masker == "chair" ? MaskerKind::chair : MaskerKind::two_charts;
+  if (!masker_from_name(masker, &m.masker)) t.fail("'masker' must be \"two-charts\", \"chair\" or \"softmax\"");
   if (const toml::array* generators = t.array("generators")) {
     m.generators.clear();
     for (size_t i = 0; i < generators->size(); ++i) {
@@ -132,12 +131,13 @@ void read_model(const TableReader& t, ModelOptions& m) {
 
 void read_training(const TableReader& t, TrainingOptions& o) {
   t.allow({"learning_rate", "points_per_step", "smoothness_anchors", "neighbours_per_anchor", "checkpoint_every",
-           "precision"});
+           "precision", "min_prior_steps"});
   t.number("learning_rate", o.learning_rate);
   t.integer("points_per_step", o.batch.points, 1);
   t.integer("smoothness_anchors", o.batch.anchors, 0);
   t.integer("neighbours_per_anchor", o.batch.neighbours_per_anchor, 0);
   t.integer("checkpoint_every", o.checkpoint_every, 1);
+  t.integer("min_prior_steps", o.min_prior_steps, 0);
   std::string precision = precision_name(o.precision);
   t.text("precision", precision);
   try {

@@ -3,6 +3,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "auvnet/learn/chart_usage.h"
 #include "auvnet/learn/io/preview.h"
 
 namespace fs = std::filesystem;
@@ -20,6 +21,17 @@ void append_log(const fs::path& log, const EpochReport& r) {
   std::ofstream(log, std::ios::app) << line.dump() << "\n";
 }
 
+// Where the masker puts the points at the end of a stage, and a warning for a collapsed chart.
+void report_charts(Trainer& trainer, int stage, const std::function<void(const std::string&)>& say) {
+  const ChartUsage usage = chart_usage(trainer.model(), trainer.shapes());
+  say("charts at the end of stage " + std::to_string(stage + 1) + ": " + format_shares(usage.learned) +
+      (usage.prior.empty() ? "" : " of the points (prior: " + format_shares(usage.prior) + ")"));
+  for (const std::string& line : chart_usage_warnings(usage)) {
+    say("warning: " + line + "; its texture image will be nearly empty (a longer prior, min_prior_steps, or more "
+        "shapes usually helps)");
+  }
+}
+
 }  // namespace
 
 FitResult train_run(Trainer& trainer, const LearnPreset& preset, const fs::path& run,
@@ -35,6 +47,7 @@ FitResult train_run(Trainer& trainer, const LearnPreset& preset, const fs::path&
     append_log(run / "losses.jsonl", report);
     if (!shown.empty()) write_previews(trainer.model(), shown, run / "previews", report.epoch + 1);
     if ((report.epoch + 1) % trainer.options().checkpoint_every == 0) checkpoint();
+    if (trainer.schedule().ends_stage(report.epoch) && callbacks.message) report_charts(trainer, report.stage, callbacks.message);
     if (callbacks.on_epoch) callbacks.on_epoch(report);
   };
   const bool finished = trainer.train(loop);

@@ -16,6 +16,7 @@ struct MaskerImpl : torch::nn::Module {
   // n_pred and a mask logit; m_n = sigmoid(n_pred . n), m_p = sigmoid(logit), and the charts are
   // a = m_n m_p, b = (1 - m_n) m_p, c = m_n (1 - m_p), d = (1 - m_n)(1 - m_p), in that column
   // order (the order of the shapenet-chairs prior's targets).
+  // Softmax (K charts): masks = softmax(MLP([xyz, normal, z])), one logit per chart.
   torch::Tensor forward(const torch::Tensor& points, const torch::Tensor& normals, const torch::Tensor& z);
 
   MaskerKind kind;

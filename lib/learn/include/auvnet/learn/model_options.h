@@ -1,6 +1,7 @@
 #pragma once
 // Sizes of every box of the paper's Fig. 4, as a preset gives them (data/configs/*.toml, [model]).
 // The defaults are the reference implementation's sizes for cars.
+#include <string>
 #include <vector>
 
 namespace auvnet::learn {
@@ -13,7 +14,12 @@ struct GeneratorOptions {
 enum class MaskerKind {
   two_charts,  // [xyz, normal, z] -> one sigmoid: chart 0 where it is 1, chart 1 where it is 0
   chair,       // supplementary Sec. 2.6: predicted normal gated by the true one, times a mask
+  softmax,     // [xyz, normal, z] -> one logit per chart, softmax: any number of charts >= 2
 };
+
+// The preset's name of a masker kind ("two-charts", "chair", "softmax"), and back (false: unknown).
+const char* masker_name(MaskerKind kind);
+bool masker_from_name(const std::string& name, MaskerKind* kind);
 
 struct ModelOptions {
   int voxel_resolution = 64;

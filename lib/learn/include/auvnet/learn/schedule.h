@@ -21,6 +21,11 @@ struct Schedule {
   LossWeights weights_at(int epoch) const;     // with w_p zeroed past the stage's prior epochs
   // Every stage's epochs (and prior epochs) times f, rounded, at least 1.
   Schedule scaled(double f) const;
+  // Every stage's prior lengthened to at least `min_steps` steps of `steps_per_epoch` (and the
+  // stage to at least its prior), so a short or scaled-down schedule still splits the charts.
+  Schedule with_min_prior_steps(int min_steps, int steps_per_epoch) const;
+  // Whether `epoch` (0-based) is the last of its stage.
+  bool ends_stage(int epoch) const;
   void validate() const;                        // throws LearnError
 };
 

@@ -25,6 +25,9 @@ struct TrainingOptions {
   Precision precision = Precision::fp32;  // of the products; parameters and losses stay fp32
   // Keep the basis generators as they are (fitting new shapes to a trained run's texture basis).
   bool freeze_generators = false;
+  // The prior needs this many steps to split the charts, however few the shapes or short the run
+  // (Schedule::with_min_prior_steps); fewer left a chart empty in a quick fit of 5 cars.
+  int min_prior_steps = 200;
 };
 
 // Means over one epoch's steps of the unweighted terms, and of the weighted total.
