@@ -42,6 +42,7 @@ add_executable(geometry_tests
   geometry/test_meshes.cpp
   geometry/texture_fill_test.cpp
   geometry/texture_lookup_test.cpp
+  geometry/untangle_test.cpp
   geometry/voxelize_test.cpp
 )
 # src/: the tests of internal helpers (the chair seat height) include their private headers.

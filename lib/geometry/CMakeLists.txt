@@ -40,6 +40,7 @@ add_library(auvnet_geometry SHARED
   src/texture_lookup.cpp
   src/topology.cpp
   src/triangle_tree.cpp
+  src/untangle.cpp
   src/uv_raster.cpp
   src/voxelize.cpp
   src/wrap.cpp
