@@ -31,3 +31,10 @@ target_compile_options(simplify_cars PRIVATE -Wall -Wextra)
 add_executable(export_cars export_cars.cpp)
 target_link_libraries(export_cars PRIVATE auvnet::texture auvnet::geometry auvnet::common CLI11::CLI11)
 target_compile_options(export_cars PRIVATE -Wall -Wextra)
+
+# The fold-free step over a run's cars (issue 17): flipped area, overlap, displacement, seconds.
+if(TARGET auvnet::eval)
+  add_executable(untangle_cars untangle_cars.cpp)
+  target_link_libraries(untangle_cars PRIVATE auvnet::eval auvnet::texture auvnet::geometry CLI11::CLI11)
+  target_compile_options(untangle_cars PRIVATE -Wall -Wextra)
+endif()

@@ -43,6 +43,7 @@ add_executable(geometry_tests
   geometry/texture_fill_test.cpp
   geometry/texture_lookup_test.cpp
   geometry/untangle_test.cpp
+  geometry/uv_cuts_test.cpp
   geometry/voxelize_test.cpp
 )
 # src/: the tests of internal helpers (the chair seat height) include their private headers.
@@ -89,6 +90,7 @@ add_executable(texture_tests
   texture/atlas_grid_test.cpp
   texture/chart_texture_test.cpp
   texture/export_test.cpp
+  texture/fold_free_test.cpp
   texture/seams_test.cpp
   geometry/test_meshes.cpp
 )

@@ -35,6 +35,9 @@ int main(int argc, char** argv) {
   app.add_option("--overlap-distance", options.shape.overlap_distance, "Points farther apart than this share no texel")
       ->capture_default_str();
   app.add_option("--threads", options.threads, "CPU threads for LibTorch")->capture_default_str();
+  bool raw_uv = false;
+  app.add_flag("--raw-uv", raw_uv, "Measure the raw learned UVs, as auv-export --raw-uv writes them (default: the "
+                                   "fold-free charts auv-export writes)");
   app.add_option("--images", options.images, "Write each exemplar's label images (PNG) into this folder, and for "
                                              "each exemplar and diagnosed shape a sheet of where each method is right");
   app.add_option("--diagnose", options.diagnose, "Shapes (names) to diagnose with --images; default: the first "
@@ -43,6 +46,7 @@ int main(int argc, char** argv) {
   app.add_option("--json", json_out, "Write the full report here");
   app.add_option("--markdown", markdown_out, "Write the tables here (they are printed as well)");
   CLI11_PARSE(app, argc, argv);
+  options.shape.fold_free = !raw_uv;
 
   spdlog::set_pattern("%^%l%$: %v");
   std::setvbuf(stdout, nullptr, _IOLBF, 0);

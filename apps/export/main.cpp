@@ -26,8 +26,12 @@ int main(int argc, char** argv) {
   app.add_option("--frame", frame, "Coordinates of the written meshes: normalised (the dataset's) or source "
                                    "(the input files')")->capture_default_str()->check(CLI::IsMember({"normalised", "source"}));
   app.add_option("--threads", options.threads, "CPU threads for LibTorch")->capture_default_str();
+  bool raw_uv = false;
+  app.add_flag("--raw-uv", raw_uv, "Keep the raw learned UVs: no untangling of the charts (flipped and "
+                                   "overlapping UV triangles stay as the UV mapper gives them)");
   CLI11_PARSE(app, argc, argv);
   options.frame = frame == "source" ? texture::ExportFrame::source : texture::ExportFrame::normalised;
+  options.texture.fold_free = !raw_uv;
 
   spdlog::set_pattern("%^%l%$: %v");
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
@@ -41,10 +45,12 @@ int main(int argc, char** argv) {
     };
     callbacks.on_shape = [&](const texture::ExportedShapeReport& r, size_t done, size_t total) {
       if (!bar) bar = std::make_unique<auvnet::apps::ProgressBar>(total, done - 1);
-      char line[256];
-      std::snprintf(line, sizeof line, "%zu/%zu %-12s %7ld faces %7ld uvs  load %.2f s  map+texture %.2f s  write %.2f s",
+      char line[320];
+      std::snprintf(line, sizeof line,
+                    "%zu/%zu %-12s %7ld faces %7ld uvs  load %.2f s  map+texture %.2f s (fold-free %.2f s, folded "
+                    "faces %ld -> %ld)  write %.2f s",
                     done, total, r.name.c_str(), r.faces, r.texture_coordinates, r.load_seconds, r.map_seconds,
-                    r.write_seconds);
+                    r.fold_free_seconds, r.bad_faces_before, r.bad_faces_after, r.write_seconds);
       bar->print(line);
       bar->advance(r.name);
     };

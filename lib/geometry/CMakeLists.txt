@@ -41,6 +41,7 @@ add_library(auvnet_geometry SHARED
   src/topology.cpp
   src/triangle_tree.cpp
   src/untangle.cpp
+  src/uv_cuts.cpp
   src/uv_raster.cpp
   src/voxelize.cpp
   src/wrap.cpp

@@ -9,6 +9,7 @@ add_library(auvnet_texture SHARED
   src/chart_texture.cpp
   src/export_files.cpp
   src/export_run.cpp
+  src/fold_free.cpp
   src/new_shapes.cpp
   src/render.cpp
   src/round_trip.cpp

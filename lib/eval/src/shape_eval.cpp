@@ -124,23 +124,22 @@ ShapeEval evaluate_shape(const texture::SurfaceMapper& mapper, const texture::Ch
     shape.learned_tex.row(i) = frames.to_texture(shape.learned_chart[i], maps.uv.row(i).transpose()).transpose();
   }
 
-  // UV quality of the aligned mesh, the one auv-export writes.
+  // UV quality of the aligned mesh, the one auv-export writes (fold-free charts, or the raw UVs).
   texture::TextureOptions texture_options;
   texture_options.size = options.label_size;
+  texture_options.fold_free = options.fold_free;
   texture::AlignedShape aligned = texture::align_shape(mapper, frames, record.voxels, mesh, texture_options);
   const FaceDistortion distortion =
       face_distortion(aligned.mesh.V, aligned.mesh.F, aligned.mesh.UV, aligned.mesh.FUV, aligned.mesh.FM);
   const WeightedSummary area = weighted_summary(distortion.area, distortion.weight);
   const WeightedSummary angle = weighted_summary(distortion.angle, distortion.weight);
-  double flipped = 0, collapsed = 0;
-  for (Eigen::Index f = 0; f < aligned.mesh.F.rows(); ++f) {
-    if (distortion.flipped[static_cast<size_t>(f)]) flipped += distortion.weight[f];
-    if (distortion.collapsed[static_cast<size_t>(f)]) collapsed += distortion.weight[f];
-  }
-  const double total_area = distortion.weight.sum();
-  const OverlapResult overlap = texel_overlap(shape.points, shape.learned_chart, shape.learned_tex, mapper.charts(),
-                                              options.overlap_resolution, options.overlap_distance);
-  shape.quality = {area.mean, area.p95, angle.mean, angle.p95, flipped / total_area, collapsed / total_area,
+  const FlipShare flips = flip_share(distortion);
+  // Overlap of the evaluated points read through the mesh's UVs (as the exported charts hold them).
+  Eigen::VectorXi point_faces(n);
+  for (Eigen::Index i = 0; i < n; ++i) point_faces[i] = record.cloud.face[picked[static_cast<size_t>(i)]];
+  const OverlapResult overlap = mesh_overlap(aligned.mesh, shape.points, point_faces, mapper.charts(),
+                                             options.overlap_resolution, options.overlap_distance);
+  shape.quality = {area.mean, area.p95, angle.mean, angle.p95, flips.flipped, flips.collapsed,
                    overlap.total, overlap.per_chart, {}};
   for (const texture::ChartTexture& chart : aligned.charts) {
     shape.quality.utilisation_per_chart.push_back(double(cv::countNonZero(chart.face >= 0)) / double(chart.face.total()));

@@ -70,6 +70,19 @@ FaceDistortion face_distortion(const Eigen::MatrixXd& V, const Eigen::MatrixXi& 
   return d;
 }
 
+FlipShare flip_share(const FaceDistortion& d) {
+  FlipShare share;
+  const double total = d.weight.sum();
+  if (!(total > 0)) return share;
+  for (Eigen::Index f = 0; f < d.weight.size(); ++f) {
+    if (d.flipped[static_cast<size_t>(f)]) share.flipped += d.weight[f];
+    if (d.collapsed[static_cast<size_t>(f)]) share.collapsed += d.weight[f];
+  }
+  share.flipped /= total;
+  share.collapsed /= total;
+  return share;
+}
+
 WeightedSummary weighted_summary(const Eigen::VectorXd& values, const Eigen::VectorXd& weights) {
   std::vector<std::pair<double, double>> finite;
   double total = 0, sum = 0;

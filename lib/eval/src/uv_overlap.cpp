@@ -4,6 +4,7 @@
 #include <string>
 
 #include "auvnet/eval/error.h"
+#include "auvnet/geometry/surface_point.h"
 
 namespace auvnet::eval {
 
@@ -46,6 +47,32 @@ OverlapResult texel_overlap(const Eigen::MatrixXd& points, const Eigen::VectorXi
   }
   result.total = result.occupied ? double(result.overlapped) / double(result.occupied) : 0.0;
   return result;
+}
+
+OverlapResult mesh_overlap(const geometry::Mesh& aligned, const Eigen::MatrixXd& points, const Eigen::VectorXi& face,
+                           int charts, int resolution, double distance) {
+  if (face.size() != points.rows()) throw EvalError("mesh_overlap: points and their faces differ in count");
+  if (aligned.FUV.rows() != aligned.F.rows() || aligned.FM.size() != aligned.F.rows()) {
+    throw EvalError("mesh_overlap: the mesh has no UV faces or charts for its faces");
+  }
+  std::vector<Eigen::Index> kept;
+  for (Eigen::Index i = 0; i < points.rows(); ++i) {
+    if (face[i] >= 0 && face[i] < aligned.F.rows()) kept.push_back(i);
+  }
+  const Eigen::Index n = static_cast<Eigen::Index>(kept.size());
+  Eigen::MatrixXd at(n, 3), tex(n, 2);
+  Eigen::VectorXi chart(n);
+  for (Eigen::Index j = 0; j < n; ++j) {
+    const Eigen::Index i = kept[static_cast<size_t>(j)];
+    const int f = face[i];
+    at.row(j) = points.row(i);
+    const Eigen::Vector3d b = geometry::barycentric(aligned, f, points.row(i).transpose());
+    Eigen::Vector2d uv = Eigen::Vector2d::Zero();
+    for (int c = 0; c < 3; ++c) uv += b[c] * aligned.UV.row(aligned.FUV(f, c)).transpose();
+    tex.row(j) = uv.transpose();
+    chart[j] = aligned.FM[f];
+  }
+  return texel_overlap(at, chart, tex, charts, resolution, distance);
 }
 
 }  // namespace auvnet::eval

@@ -448,7 +448,7 @@ void minimise(Energy& energy, Eigen::VectorXd& x, int max_iterations) {
         rho.pop_front();
       }
     }
-    slow = (f - f_new) <= 1e-9 * std::abs(f) ? slow + 1 : 0;
+    slow = (f - f_new) <= 1e-7 * std::abs(f) ? slow + 1 : 0;
     x.swap(x_new);
     g.swap(g_new);
     f = f_new;
@@ -528,6 +528,7 @@ Eigen::MatrixXd untangle_uv(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F, 
   r.bad_before = static_cast<long>(initially_bad.size());
   std::vector<int> bad = initially_bad;
   int rings = std::max(0, options.rings);
+  double eps = 1.0;  // carried from one attempt to the next: a larger region starts where the last stopped
   for (int attempt = 0; attempt < options.attempts && !bad.empty(); ++attempt) {
     std::vector<int> free;
     if (attempt + 1 == options.attempts) {
@@ -543,19 +544,27 @@ Eigen::MatrixXd untangle_uv(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F, 
     r.moved_vertices = static_cast<long>(free.size());
     Energy energy(p, options, X, free);
     Eigen::VectorXd x = energy.get(), g;
-    energy.eps = 1.0;
+    energy.eps = eps;
+    long best_inverted = std::numeric_limits<long>::max();
+    int stalled = 0;
     for (int outer = 0; outer < options.outer_iterations; ++outer) {
       ++r.outer_iterations;
       const double before = energy(x, g);
       minimise(energy, x, options.inner_iterations);
       const double after = energy(x, g);
       if (energy.inverted == 0 && std::abs(before - after) <= options.settle * std::abs(after)) break;
-      // The paper's eps schedule: shrink eps by how much the energy still fell.
+      // Folds that stay while eps is already small are for a larger region (or cannot be undone).
+      stalled = energy.inverted < best_inverted ? 0 : stalled + 1;
+      best_inverted = std::min(best_inverted, energy.inverted);
+      if (energy.inverted > 0 && stalled >= 4 && energy.eps < 1e-3) break;
+      // The paper's eps schedule (shrink eps by how much the energy still fell), at least halved.
       const double sigma = std::max(1.0 - after / before, 0.1);
       const double mu = (1.0 - sigma) * chi(energy.detmin, energy.eps);
-      energy.eps = energy.detmin < mu ? std::max(1e-9, 2.0 * std::sqrt(mu * (mu - energy.detmin))) : 1e-9;
+      const double next = energy.detmin < mu ? std::max(1e-9, 2.0 * std::sqrt(mu * (mu - energy.detmin))) : 1e-9;
+      energy.eps = std::max(1e-9, std::min(next, options.eps_decay * energy.eps));
     }
     energy.set(x);
+    eps = energy.eps;
     r.evaluations += energy.evaluations;
     bad = bad_faces(p, X);
   }

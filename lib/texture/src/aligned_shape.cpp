@@ -1,5 +1,6 @@
 #include "auvnet/texture/aligned_shape.h"
 
+#include <algorithm>
 #include <thread>
 
 #include "auvnet/geometry/surface_point.h"
@@ -21,9 +22,14 @@ AlignedShape align_shape(const SurfaceMapper& mapper, const ChartFrames& frames,
   }
   const Eigen::VectorXi face_chart = chart_of(mapper.map(voxels, centres, normals, Wanted::masks).masks);
   const Eigen::MatrixXd vertex_uv = mapper.map(voxels, mesh.V, mesh.V, Wanted::uv).uv;
-  const ChartUvs uvs = split_seams(mesh.F, face_chart, vertex_uv, frames);
+  ChartUvs uvs = split_seams(mesh.F, face_chart, vertex_uv, frames);
 
   AlignedShape shape;
+  if (options.fold_free) {
+    const int threads = options.threads > 0 ? options.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    uvs = fold_free_charts(mesh.V, mesh.F, uvs.UV, uvs.FUV, face_chart, frames.charts(), options.untangle, threads,
+                           &shape.fold_free);
+  }
   shape.charts.resize(frames.charts());
   std::vector<std::thread> workers;
   for (int k = 0; k < frames.charts(); ++k) {

@@ -54,6 +54,11 @@ std::vector<ExportedShapeReport> export_run(const ExportOptions& options, const 
       report.write_seconds = clock.lap();
       report.faces = static_cast<long>(shape.mesh.F.rows());
       report.texture_coordinates = static_cast<long>(shape.mesh.UV.rows());
+      report.fold_free_seconds = shape.fold_free.seconds;
+      for (const geometry::UntangleReport& chart : shape.fold_free.charts) {
+        report.bad_faces_before += chart.bad_before;
+        report.bad_faces_after += chart.bad_after;
+      }
     } catch (const std::exception& e) {  // GeometryError, TextureError, LibTorch's c10::Error
       say(entry.name + ": not exported: " + e.what());
       continue;

@@ -19,12 +19,14 @@ struct ShapeEvalOptions {
   int overlap_resolution = 128;   // texels per side for the overlap measure
   double overlap_distance = 0.05; // "far apart" in the normalised frame
   double match_tolerance = 1e-5;  // face-centroid match, relative to the source mesh's bounding-box diagonal
+  bool fold_free = true;          // the aligned mesh's charts untangled, as auv-export writes them
+                                  // (false: the raw learned UVs, as auv-export --raw-uv writes them)
 };
 
 struct UvQuality {
   double area_mean = 0, area_p95 = 0, angle_mean = 0, angle_p95 = 0;  // uv_distortion.h, area-weighted
   double flipped_share = 0, collapsed_share = 0;                      // shares of the surface area
-  double overlap = 0;                                                 // uv_overlap.h, all charts
+  double overlap = 0;  // uv_overlap.h mesh_overlap: the points through the aligned mesh's UVs, all charts
   std::vector<double> overlap_per_chart, utilisation_per_chart;       // utilisation: covered texels / all
 };
 

@@ -22,6 +22,13 @@ struct FaceDistortion {
 FaceDistortion face_distortion(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F, const Eigen::MatrixXd& UV,
                                const Eigen::MatrixXi& FUV, const Eigen::VectorXi& face_chart);
 
+struct FlipShare {
+  double flipped = 0, collapsed = 0;  // shares of the surface (3D) area
+};
+
+// The shares of the area whose faces are flipped or collapsed in UV.
+FlipShare flip_share(const FaceDistortion& distortion);
+
 struct WeightedSummary {
   double mean = 0, p95 = 0;  // weighted mean and weighted 95th percentile over the finite values
 };

@@ -5,6 +5,8 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "auvnet/geometry/mesh.h"
+
 namespace auvnet::eval {
 
 struct OverlapResult {
@@ -18,5 +20,13 @@ struct OverlapResult {
 //            resolution x resolution texels per chart
 OverlapResult texel_overlap(const Eigen::MatrixXd& points, const Eigen::VectorXi& chart, const Eigen::MatrixXd& tex,
                             int charts, int resolution, double distance = 0.05);
+
+// The same measure on an aligned mesh's charts, i.e. on what an exported file holds: each point is
+// read through the UVs of its face (barycentric interpolation), in that face's chart (aligned.FM).
+//   aligned  a mesh with UV, FUV and FM = chart of each face
+//   points   #P by 3 positions on the mesh, face #P the face each lies on (points with no valid
+//            face are left out)
+OverlapResult mesh_overlap(const geometry::Mesh& aligned, const Eigen::MatrixXd& points, const Eigen::VectorXi& face,
+                           int charts, int resolution, double distance = 0.05);
 
 }  // namespace auvnet::eval

@@ -9,8 +9,8 @@
 //   chi(D, eps) = (D + sqrt(eps^2 + D^2)) / 2,
 // weighted by the reference area, plus fidelity * sum_v m_v |u_v - u_v^given|^2 / h^2 (m_v a third
 // of the reference area around v, h^2 the mean reference area). eps starts at 1 and shrinks over
-// the outer iterations as in the paper, each minimised with L-BFGS; it stops when no triangle is
-// flipped and the energy has settled. The reference of a triangle is its given UV triangle when that
+// the outer iterations as in the paper (but at least by eps_decay each time), each minimised with
+// L-BFGS; it stops when no triangle is flipped and the energy has settled. The reference of a triangle is its given UV triangle when that
 // one is well oriented and well shaped (so the parts of the map that are already fine sit at a
 // minimum and do not move), else its 3D triangle scaled to the map's UV / 3D area ratio (an
 // equilateral triangle of the same mean edge length when either is a sliver).
@@ -44,7 +44,8 @@ struct UntangleOptions {
   int rings = 2;                // vertex rings around bad triangles free to move in the first attempt
   int attempts = 5;             // region growths (rings doubled each time; the last frees everything)
   int outer_iterations = 30;    // eps steps per attempt
-  int inner_iterations = 300;   // L-BFGS iterations per eps step
+  int inner_iterations = 100;   // L-BFGS iterations per eps step
+  double eps_decay = 0.5;       // eps shrinks at least by this factor per step (the paper's rule may shrink it more)
   double settle = 1e-4;         // relative energy change below which the map has settled
   UntangleOrientation orientation = UntangleOrientation::map;
   // An optional box the UVs should stay in (e.g. [0, 1]^2 of a texture): a quadratic penalty of

@@ -1,7 +1,8 @@
 #pragma once
 // One shape with the run's aligned UVs and textures: each face in the chart the masker gives its
-// centre, each vertex at the UV mapper's coordinate (split along chart seams), one texture image
-// per chart resampled from the shape's own texture.
+// centre, each vertex at the UV mapper's coordinate (split along chart seams), each chart then
+// untangled so that no UV triangle folds over (fold_free.h; TextureOptions::fold_free), one texture
+// image per chart resampled from the shape's own texture.
 #include <Eigen/Core>
 #include <string>
 #include <vector>
@@ -10,6 +11,7 @@
 #include "auvnet/geometry/voxelize.h"
 #include "auvnet/texture/chart_frames.h"
 #include "auvnet/texture/chart_texture.h"
+#include "auvnet/texture/fold_free.h"
 #include "auvnet/texture/surface_mapper.h"
 
 namespace auvnet::texture {
@@ -20,6 +22,7 @@ struct AlignedShape {
   // (texture_path "chart-K.png").
   geometry::Mesh mesh;
   std::vector<ChartTexture> charts;  // the same images, with the face behind each texel
+  FoldFreeReport fold_free;          // the untangling per chart (empty when options.fold_free is off)
 };
 
 // `mesh` is the shape in the dataset's normalised frame (geometry/shape_mesh.h), `voxels` its

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "auvnet/geometry/mesh.h"
+#include "auvnet/geometry/untangle.h"
 
 namespace auvnet::texture {
 
@@ -16,6 +17,11 @@ struct TextureOptions {
   int gutter = 4;               // rings of texels grown outwards from the covered ones first
   double inpaint_radius = 2.0;  // cv::inpaint (Telea) radius for everything still empty ...
   int inpaint_reduction = 4;    // ... run on the image reduced by this factor (texture_fill.h)
+  // align_shape: untangle each chart (fold_free.h) before its image is made, so that no UV triangle
+  // is flipped or collapsed; false keeps the raw learned UVs (auv-export --raw-uv).
+  bool fold_free = true;
+  geometry::UntangleOptions untangle;  // the untangling's settings
+  int threads = 0;                     // threads for the untangling; 0: all cores
 };
 
 struct ChartTexture {

@@ -25,6 +25,10 @@ struct ExportedShapeReport {
   std::string name;
   long faces = 0, texture_coordinates = 0;
   double load_seconds = 0, map_seconds = 0, write_seconds = 0;
+  // The fold-free step (within map_seconds): its time, and the flipped or collapsed UV faces
+  // before and after it (all 0 with the raw learned UVs).
+  double fold_free_seconds = 0;
+  long bad_faces_before = 0, bad_faces_after = 0;
 };
 
 struct ExportCallbacks {
