@@ -55,14 +55,15 @@ TEST(OneShot, EveryMethodReadsItsOwnMapOfTheSamePoints) {
   EXPECT_EQ(names.size(), std::size(kMethods));
   EXPECT_TRUE(names.count("learned-uv") && names.count("nearest-box"));
 
-  // One row of views for the truth and one per method; three views per row.
+  // One row of views for the truth and one per method (each with a caption strip over it, lower
+  // than half a view); three views per row.
   DiagnosisOptions options;
   options.view_width = 60;
-  options.view_height = 40;
+  options.view_height = 50;
   const cv::Mat sheet = diagnosis_sheet(shapes[0], scores.labels, shapes[2], options);
   const int rows = 1 + static_cast<int>(std::size(kMethods));
-  EXPECT_GE(sheet.rows, 40 * rows);  // and a caption band above, lower than a row
-  EXPECT_LT(sheet.rows, 40 * (rows + 1));
+  EXPECT_GE(sheet.rows, 50 * rows);
+  EXPECT_LT(sheet.rows, 75 * rows);
   EXPECT_GE(sheet.cols, 3 * 60);
 }
 

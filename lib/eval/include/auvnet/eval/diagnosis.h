@@ -11,11 +11,12 @@ namespace auvnet::eval {
 
 struct DiagnosisOptions {
   int view_width = 300, view_height = 150;  // pixels of each view
-  int radius = 1;                           // splat radius in pixels
+  int radius = 2;                           // splat radius in pixels
 };
 
-// The sheet (CV_8UC3 BGR, rows captioned with the method and its mean IoU on this target) for the
-// labels carried from `exemplar` (labels: prepare_exemplar's) to `target`.
+// The sheet (CV_8UC3 BGR; per row the three views side by side, captioned with the method and its
+// IoU on this target, mean and per part) for the labels carried from `exemplar` (labels:
+// prepare_exemplar's) to `target`.
 cv::Mat diagnosis_sheet(const ShapeEval& exemplar, const ExemplarLabels& labels, const ShapeEval& target,
                         const DiagnosisOptions& options = {});
 
