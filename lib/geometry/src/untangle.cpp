@@ -208,7 +208,10 @@ Problem build_problem(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F, const 
   p.mass.assign(n, 0.0);
   p.vertex_faces.assign(n, {});
   for (Eigen::Index f = 0; f < F.rows(); ++f) {
-    if (L(f, 0) == L(f, 1) || L(f, 1) == L(f, 2) || L(f, 0) == L(f, 2)) {
+    // No area to give a direction: a repeated corner, or no area in 3D (as uv_distortion leaves out).
+    const Eigen::Vector3d q0 = V.row(F(f, 0)), q1 = V.row(F(f, 1)), q2 = V.row(F(f, 2));
+    if (L(f, 0) == L(f, 1) || L(f, 1) == L(f, 2) || L(f, 0) == L(f, 2) ||
+        0.5 * (q1 - q0).cross(q2 - q0).norm() <= 1e-14 * area3) {
       ++p.degenerate;
       continue;
     }
@@ -525,6 +528,18 @@ Eigen::MatrixXd untangle_uv(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F, 
   r.reflected = std::count(p.reflected.begin(), p.reflected.end(), 1);
   std::vector<Eigen::Vector2d> X = p.target;
   const std::vector<int> initially_bad = bad_faces(p, X);
+  // A face whose corners all sit on one point has no gradient to leave it (J = 0 is a saddle):
+  // start its corners a little apart, along its reference shape.
+  for (const Face& face : p.faces) {
+    const Eigen::Vector2d& a = X[static_cast<size_t>(face.v[0])];
+    if (a == X[static_cast<size_t>(face.v[1])] && a == X[static_cast<size_t>(face.v[2])]) {
+      const Eigen::Matrix2d E = face.G.inverse();
+      const Eigen::Vector2d centre = a - (E.col(0) + E.col(1)) * (1e-3 / 3.0);
+      X[static_cast<size_t>(face.v[0])] = centre;
+      X[static_cast<size_t>(face.v[1])] = centre + 1e-3 * E.col(0);
+      X[static_cast<size_t>(face.v[2])] = centre + 1e-3 * E.col(1);
+    }
+  }
   r.bad_before = static_cast<long>(initially_bad.size());
   std::vector<int> bad = initially_bad;
   int rings = std::max(0, options.rings);

@@ -24,7 +24,8 @@
 // even looked for. Orientation: a triangle is flipped when its UV orientation disagrees with the
 // prevailing one (the sign of the total signed UV area) of the whole map or of its connected
 // component (UntangleOptions::orientation). Faces whose UV corners repeat an index can never have
-// area and are left out (counted in UntangleReport::degenerate).
+// area, and faces without area in 3D (at most 1e-14 of the total) have no direction to keep: both
+// are left out (counted in UntangleReport::degenerate) and may stay collapsed.
 #include <Eigen/Core>
 #include <limits>
 
@@ -58,7 +59,7 @@ struct UntangleOptions {
 
 struct UntangleReport {
   long faces = 0;              // faces given
-  long degenerate = 0;         // left out: a repeated UV index
+  long degenerate = 0;         // left out: a repeated UV index, or no area in 3D
   long reflected = 0;          // UV rows of components reflected to agree with the map's orientation
   long bad_before = 0;         // flipped or collapsed faces before (after any reflection)
   long bad_after = 0;          // ... and after (0 on success)
