@@ -35,8 +35,8 @@ torch::Device parse_device(const std::string& name) {
 std::string epoch_line(const learn::EpochReport& r, int epochs) {
   char line[256];
   std::snprintf(line, sizeof line,
-                "epoch %4d/%d  stage %d  color %.5f  normal %.5f  xyz %.5f  smooth %.6f  prior %.5f  total %.5f  %.1f s",
-                r.epoch + 1, epochs, r.stage + 1, r.color, r.normal, r.xyz, r.smooth, r.prior, r.total, r.seconds);
+                "epoch %4d/%d  stage %d  color %.5f  normal %.5f  xyz %.5f  smooth %.6f  prior %.5f  fold %.4f  total %.5f  %.1f s",
+                r.epoch + 1, epochs, r.stage + 1, r.color, r.normal, r.xyz, r.smooth, r.prior, r.fold, r.total, r.seconds);
   return line;
 }
 

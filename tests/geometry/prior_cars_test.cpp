@@ -1,5 +1,6 @@
-// The four-chart car prior (cars-band-sides): charts by side and normal, the band's arc length
-// over the profile, and the per-axis box scaling that gives every car the same layout.
+// The car prior with a chart per side (cars-sides): charts by side, the side views with the rest
+// unrolled around them by depth, one continuous target across the two charts, and the per-axis
+// box scaling that gives every car the same layout.
 #include <gtest/gtest.h>
 
 #include <vector>
@@ -19,47 +20,51 @@ Eigen::RowVector3f v3(float x, float y, float z) { return Eigen::RowVector3f(x, 
 // A box car 1 long, 0.26 tall, 0.4 wide, centred (its extreme points fix the box).
 std::vector<Sample> box_car() {
   return {
-      {v3(0.0f, 0.13f, 0.0f), v3(0, 1, 0)},       // 0 roof middle: band
-      {v3(0.5f, 0.13f, 0.0f), v3(0, 1, 0)},       // 1 roof's front edge: band
-      {v3(0.5f, 0.0f, 0.1f), v3(1, 0, 0)},        // 2 nose, half-way down: band
-      {v3(-0.5f, 0.0f, 0.0f), v3(-1, 0, 0)},      // 3 tail, half-way down: band
-      {v3(0.25f, 0.0f, 0.2f), v3(0, 0, 1)},       // 4 left door: chart 1
-      {v3(0.0f, 0.1f, 0.19f), v3(0, 0, -1)},      // 5 inner skin of the left window: chart 1
-      {v3(0.25f, 0.0f, -0.2f), v3(0, 0, -1)},     // 6 right door: chart 2
-      {v3(0.1f, -0.13f, 0.05f), v3(0, -1, 0)},    // 7 underside: chart 3
-      {v3(0.0f, 0.1f, 0.0f), v3(0, -1, 0)},       // 8 inner skin of the roof (facing down, above the middle): band
+      {v3(0.25f, 0.0f, 0.2f), v3(0, 0, 1)},       // 0 left door
+      {v3(0.25f, 0.0f, -0.2f), v3(0, 0, -1)},     // 1 right door
+      {v3(0.0f, 0.13f, 0.0001f), v3(0, 1, 0)},    // 2 middle of the roof, just left
+      {v3(0.0f, 0.13f, -0.0001f), v3(0, 1, 0)},   // 3 middle of the roof, just right
+      {v3(0.0f, 0.13f, 0.1f), v3(0, 1, 0)},       // 4 roof, half-way to the left edge
+      {v3(0.5f, 0.0f, 0.0001f), v3(1, 0, 0)},     // 5 middle of the nose
+      {v3(-0.5f, 0.0f, 0.0f), v3(-1, 0, 0)},      // 6 tail
+      {v3(0.0f, -0.13f, 0.05f), v3(0, -1, 0)},    // 7 underside
   };
 }
 
 PriorTargets car_targets(const std::vector<Sample>& samples) {
-  return find_prior("cars-band-sides").compute(cloud_of(samples), "box-car");
+  return find_prior("cars-sides").compute(cloud_of(samples), "box-car");
 }
 
-TEST(PriorCars, ChartsBySideAndNormal) {
+TEST(PriorCars, ChartsBySide) {
   const PriorTargets t = car_targets(box_car());
-  ASSERT_EQ(t.masks.cols(), 4);
-  const std::vector<int> expected = {0, 0, 0, 0, 1, 1, 2, 3, 0};
-  for (size_t i = 0; i < expected.size(); ++i) {
-    for (int k = 0; k < 4; ++k) {
-      EXPECT_EQ(t.masks(static_cast<Eigen::Index>(i), k), k == expected[i] ? 1.0f : 0.0f) << "point " << i << " chart " << k;
-    }
+  ASSERT_EQ(t.masks.cols(), 2);
+  const std::vector<int> left = {1, 0, 1, 0, 1, 1, 0, 1};  // the middle plane itself goes right
+  for (size_t i = 0; i < left.size(); ++i) {
+    EXPECT_EQ(t.masks(static_cast<Eigen::Index>(i), 0), static_cast<float>(left[i])) << "point " << i;
+    EXPECT_EQ(t.masks(static_cast<Eigen::Index>(i), 1), static_cast<float>(1 - left[i])) << "point " << i;
   }
-  EXPECT_EQ(find_prior("cars-band-sides").charts, 4);
 }
 
-TEST(PriorCars, UvTargetsOnTheTypicalCar) {
+TEST(PriorCars, SideViewsWithTheRestUnrolledByDepth) {
   const PriorTargets t = car_targets(box_car());
   const float a = 0.5f, b = 0.1315f, c = 0.2145f;  // the typical half extents
-  EXPECT_FLOAT_EQ(t.uv(0, 0), 0.0f);               // roof middle
-  EXPECT_FLOAT_EQ(t.uv(1, 0), a);                  // the roof ends where the nose begins
-  EXPECT_FLOAT_EQ(t.uv(2, 0), a + b);              // half-way down the nose
-  EXPECT_FLOAT_EQ(t.uv(2, 1), -0.5f * c);          // v = -z, box-scaled
-  EXPECT_FLOAT_EQ(t.uv(3, 0), -(a + b));           // the tail, on the other end of the band
-  EXPECT_FLOAT_EQ(t.uv(4, 0), 0.5f * a);           // left door: (x, y)
-  EXPECT_FLOAT_EQ(t.uv(4, 1), 0.0f);
-  EXPECT_FLOAT_EQ(t.uv(6, 0), -0.5f * a);          // right door: (-x, y)
-  EXPECT_FLOAT_EQ(t.uv(7, 0), 0.2f * a);           // underside: (x, z)
-  EXPECT_FLOAT_EQ(t.uv(7, 1), 0.25f * c);
+  EXPECT_FLOAT_EQ(t.uv(0, 0), 0.5f * a);           // a door: its side view, box-scaled
+  EXPECT_FLOAT_EQ(t.uv(0, 1), 0.0f);
+  EXPECT_FLOAT_EQ(t.uv(1, 0), 0.5f * a);           // the right door at the same place (mirrored chart)
+  EXPECT_NEAR(t.uv(2, 0), 0.0f, 1e-6);             // the roof's middle: above the side view by the half width
+  EXPECT_NEAR(t.uv(2, 1), b + c, 1e-3);
+  EXPECT_NEAR(t.uv(4, 1), b + 0.5f * c, 1e-6);     // half-way: half as far
+  EXPECT_NEAR(t.uv(5, 0), a + c, 1e-3);            // the nose: ahead of the side view
+  EXPECT_NEAR(t.uv(5, 1), 0.0f, 1e-6);
+  EXPECT_NEAR(t.uv(6, 0), -(a + c), 1e-6);         // the tail: behind it
+  EXPECT_NEAR(t.uv(7, 1), -(b + 0.75f * c), 1e-6); // the underside: below it
+}
+
+TEST(PriorCars, OneContinuousTargetAcrossTheCharts) {
+  // Just left and just right of the middle plane: different charts, the same place in UV.
+  const PriorTargets t = car_targets(box_car());
+  EXPECT_NE(t.masks(2, 0), t.masks(3, 0));
+  EXPECT_NEAR((t.uv.row(2) - t.uv.row(3)).norm(), 0.0f, 1e-3f);
 }
 
 TEST(PriorCars, EveryCarIsScaledToOneLayout) {

@@ -177,7 +177,7 @@ TEST(PriorVdriftCars, GameCarSurfaces) {
 
 const std::vector<std::string> kNames = {
     "triplegangers-heads", "renderpeople-bodies", "turbosquid-animals", "turbosquid-cars",
-    "shapenet-cars",       "shapenet-chairs",     "vdrift-cars",         "cars-band-sides"};
+    "shapenet-cars",       "shapenet-chairs",     "vdrift-cars",         "cars-sides"};
 
 TEST(PriorRegistry, TableHoldsEveryDatasetInAFixedOrder) {
   std::vector<std::string> names;
@@ -189,7 +189,7 @@ TEST(PriorRegistry, EveryNameIsFoundAndComplete) {
   for (const std::string& name : kNames) {
     const Prior& prior = find_prior(name);
     EXPECT_EQ(prior.name, name);
-    EXPECT_EQ(prior.charts, name == "shapenet-chairs" || name == "cars-band-sides" ? 4 : 2) << name;
+    EXPECT_EQ(prior.charts, name == "shapenet-chairs" ? 4 : 2) << name;
     EXPECT_FALSE(prior.uv_target.empty()) << name;
     EXPECT_FALSE(prior.description.empty()) << name;
     EXPECT_NE(prior.compute, nullptr) << name;

@@ -72,3 +72,58 @@ TEST(Losses, SmoothnessComparesNeighbourDistancesIn3dAndUv) {
   // weight 0.25 (the invalid pair ignored). Mean over anchors: (0.075 + 0.075) / 2.
   EXPECT_NEAR(t.smooth.item<double>(), 0.075, 1e-6);
 }
+
+namespace {
+
+// Four anchors on the plane z = 0 (normal +z), each with three neighbours a step 0.01 along +x,
+// +y and -x: two counter-clockwise triangles per anchor, 1e-4 in area each.
+struct PlaneNeighbourhoods {
+  learn::BatchTargets truth;
+  learn::Batch batch;
+  PlaneNeighbourhoods() {
+    const float d = 0.01f;
+    std::vector<float> xyz;
+    const float anchors[4][2] = {{0, 0}, {0.3f, 0}, {0, 0.3f}, {0.3f, 0.3f}};
+    for (const auto& a : anchors) xyz.insert(xyz.end(), {a[0], a[1], 0});
+    for (const auto& a : anchors) xyz.insert(xyz.end(), {a[0] + d, a[1], 0, a[0], a[1] + d, 0, a[0] - d, a[1], 0});
+    truth.points = torch::tensor(xyz).reshape({16, 3});
+    truth.normals = torch::tensor({0.f, 0.f, 1.f}).repeat({16, 1});
+    truth.colors = torch::zeros({16, 3});
+    batch.anchors = 4;
+    batch.per_anchor = 3;
+    batch.neighbour_start = 4;
+    batch.neighbour_valid = torch::ones({4, 3});
+    batch.anchor_weight = torch::ones({4});
+  }
+  // One chart holding every point, uv as given.
+  double fold(const torch::Tensor& uv) const {
+    learn::AuvNetOutput out = constant_output(16);
+    out.uv = uv;
+    out.masks = torch::tensor({1.f, 0.f}).repeat({16, 1});
+    return learn::compute_losses(out, truth, batch, false).fold.item<double>();
+  }
+};
+
+}  // namespace
+
+TEST(Losses, FoldIsZeroForAMapThatKeepsItsOrientation) {
+  const PlaneNeighbourhoods plane;
+  const torch::Tensor xy = plane.truth.points.slice(1, 0, 2);
+  EXPECT_EQ(plane.fold(xy), 0.0);
+  EXPECT_EQ(plane.fold(xy * torch::tensor({-2.f, 1.f})), 0.0);  // mirrored as a whole: one consistent chart
+}
+
+TEST(Losses, FoldIsTheShareOfFlippedArea) {
+  const PlaneNeighbourhoods plane;
+  torch::Tensor uv = plane.truth.points.slice(1, 0, 2).clone();
+  // Mirror the last anchor's neighbours about its x: its two triangles flip, 2 of the 8.
+  for (int64_t row : {13, 14, 15}) uv[row][0] = 2 * 0.3f - uv[row][0].item<float>();
+  EXPECT_NEAR(plane.fold(uv), 0.25, 1e-4);
+  // Weighted 0 by the masks: the flipped triangles belong to no chart that counts.
+  learn::AuvNetOutput out = constant_output(16);
+  out.uv = uv;
+  out.masks = torch::tensor({1.f, 0.f}).repeat({16, 1});
+  out.masks.slice(0, 13, 16) = torch::tensor({0.f, 1.f});
+  const learn::LossTerms t = learn::compute_losses(out, plane.truth, plane.batch, false);
+  EXPECT_NEAR(t.fold.item<double>(), 0.0, 1e-7);
+}

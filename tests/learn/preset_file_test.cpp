@@ -95,6 +95,6 @@ TEST(PresetFile, EveryShippedPresetLoadsAndFitsItsPrior) {
   EXPECT_EQ(chairs.schedule.total_epochs(), 200);
   EXPECT_EQ(learn::load_learn_preset("turbosquid-cars").schedule.stages[0].prior_epochs, 10);
   const learn::LearnPreset cars = learn::load_learn_preset("cpu-cars");
-  EXPECT_EQ(cars.model.masker, learn::MaskerKind::softmax);
-  EXPECT_EQ(cars.model.charts(), 4);
+  EXPECT_EQ(cars.prior, "cars-sides");
+  EXPECT_EQ(cars.model.charts(), 2);
 }

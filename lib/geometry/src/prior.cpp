@@ -106,12 +106,11 @@ const std::vector<Prior>& prior_table() {
        "the shapenet-cars rule: front chart if p_y > 0 or n_y > -0.5 (cars face +x, up +y)",
        &two_chart_prior<shapenet_car_front, kX, kZ>},
       // Beyond the paper: cars in the ShapeNet frame with a chart per side (prior_cars.h).
-      {"cars-band-sides", 4,
-       "band: (arc length over the profile, -z); sides: (x, y) and (-x, y); bottom: (x, z); all on the "
-       "shape's box scaled to a typical car's",
-       "side charts if |n_z| > 0.5 (by the sign of p_z), bottom if n_y < -0.5 below the middle, the band "
-       "otherwise (cars face +x, up +y)",
-       &car_band_prior},
+      {"cars-sides", 2,
+       "(a x^, b y^) + c (1 - |z^|) nu: the side view, the rest unrolled around it by depth (x^, y^, z^ "
+       "scaled to the shape's box; a, b, c a typical car's half extents)",
+       "left chart if p_z lies above the box centre, right chart otherwise (cars face +x, up +y)",
+       &car_sides_prior},
   };
   return table;
 }

@@ -1,9 +1,8 @@
-// The four-chart car prior: a band over the profile and one chart per side and for the underside.
-// Chart order and meaning: prior_cars.h.
+// The car prior with a chart per side: the side views, with the rest unrolled around them by
+// depth. Charts and formula: prior_cars.h.
 #include "prior_cars.h"
 
 #include <Eigen/Core>
-#include <algorithm>
 #include <cmath>
 
 #include "prior_check.h"
@@ -15,33 +14,21 @@ namespace {
 // Half extents (length, height, width) of a typical car in the unit cube: the medians of the 47
 // VDrift cars (1 x 0.263 x 0.429). Every shape's box is scaled to this one.
 constexpr float kHalfLength = 0.5f, kHalfHeight = 0.1315f, kHalfWidth = 0.2145f;
-// A surface is a side's when its normal is within 60 degrees of +-z, the underside's when within
-// 60 degrees of -y (the threshold of the paper's car rules).
-constexpr float kSideNormal = 0.5f, kDownNormal = -0.5f;
 
-enum Chart { kBand = 0, kLeft = 1, kRight = 2, kBottom = 3 };
-
-// Arc length along the profile of the typical car's side view (a box of half extents a x b),
-// measured from the middle of the roof, positive towards the front; (x, y) is the point in the
-// box-scaled side view ([-1, 1]^2), projected radially onto the box's boundary. The underside
-// continues the front and the rear until they meet below the middle, the one jump of the band
-// (the underside proper is chart 3's).
-float profile_arc_length(float x, float y) {
-  constexpr float a = kHalfLength, b = kHalfHeight;
-  const float ax = std::abs(x), ay = std::abs(y);
-  if (ax == 0.0f && ay == 0.0f) return 0.0f;
-  const float side = x < 0.0f ? -1.0f : 1.0f;
-  if (y >= ax) return a * x / y;                              // roof: -a .. a
-  if (ax >= ay) return side * (a + (1.0f - y / ax) * b);      // front or tail: down from the roof's edge
-  return side * (a + 2.0f * b + (1.0f - ax / ay) * a);        // below the middle: on round the underside
+// The unit outward normal, in the side view's real units, of the rounded box |x|^4 + |y|^4 = r
+// through the box-scaled point (x, y): the gradient (x^3 / a, y^3 / b), normalised; 0 at the centre.
+Eigen::Vector2f outward(float x, float y) {
+  const Eigen::Vector2f g(x * x * x / kHalfLength, y * y * y / kHalfHeight);
+  const float length = g.norm();
+  return length > 0.0f ? Eigen::Vector2f(g / length) : Eigen::Vector2f::Zero();
 }
 
 }  // namespace
 
-PriorTargets car_band_prior(const PointCloud& cloud, const std::string& shape) {
+PriorTargets car_sides_prior(const PointCloud& cloud, const std::string& shape) {
   check_prior_input(cloud, shape);
   PriorTargets targets;
-  targets.masks = MaskMatrix::Zero(cloud.size(), 4);
+  targets.masks.resize(cloud.size(), 2);
   targets.uv.resize(cloud.size(), 2);
   if (cloud.size() == 0) return targets;
   const Eigen::RowVector3f lo = cloud.points.colwise().minCoeff(), hi = cloud.points.colwise().maxCoeff();
@@ -49,18 +36,12 @@ PriorTargets car_band_prior(const PointCloud& cloud, const std::string& shape) {
   const Eigen::RowVector3f half = ((hi - lo) / 2.0f).cwiseMax(1e-6f);
   for (Eigen::Index i = 0; i < cloud.size(); ++i) {
     const Eigen::RowVector3f p = (cloud.points.row(i) - centre).cwiseQuotient(half);  // box-scaled, [-1, 1]^3
-    const Eigen::RowVector3f n = cloud.normals.row(i);
-    const float x = p.x() * kHalfLength, y = p.y() * kHalfHeight, z = p.z() * kHalfWidth;
-    Chart chart = kBand;
-    if (std::abs(n.z()) > kSideNormal) chart = p.z() > 0.0f ? kLeft : kRight;
-    else if (n.y() < kDownNormal && p.y() < 0.0f) chart = kBottom;
-    targets.masks(i, chart) = 1.0f;
-    switch (chart) {
-      case kBand: targets.uv.row(i) << profile_arc_length(p.x(), p.y()), -z; break;
-      case kLeft: targets.uv.row(i) << x, y; break;
-      case kRight: targets.uv.row(i) << -x, y; break;
-      case kBottom: targets.uv.row(i) << x, z; break;
-    }
+    const float left = p.z() > 0.0f ? 1.0f : 0.0f;
+    targets.masks(i, 0) = left;
+    targets.masks(i, 1) = 1.0f - left;
+    const float depth = kHalfWidth * (1.0f - std::abs(p.z()));
+    const Eigen::Vector2f uv = Eigen::Vector2f(kHalfLength * p.x(), kHalfHeight * p.y()) + depth * outward(p.x(), p.y());
+    targets.uv.row(i) = uv.transpose();
   }
   return targets;
 }

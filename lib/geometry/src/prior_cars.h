@@ -1,22 +1,25 @@
 #pragma once
-// The four-chart car prior ("cars-band-sides"), beyond the paper: the two-chart car priors of the
-// supplementary project the whole car onto (x, z), which squeezes its sides (side windows, wheel
-// arches, doors) into slivers at the rim of the top chart. Here each side gets a chart of its
-// own, seen from that side, and the rest is unrolled as one band over the car's profile.
+// The car prior with a chart per side ("cars-sides"), beyond the paper. The paper's car priors
+// project the whole car onto (x, z) from above, which squeezes its sides (doors, side windows,
+// wheel arches) into slivers at the rim of the top chart. Here the car is cut along its vertical
+// middle plane and each half is seen from its side, with the surfaces that turn away from the
+// viewer (roof, bonnet, nose, tail, underside) unrolled outwards around the side view by their
+// depth, so no part is squeezed.
 //
-// Charts, in mask column order (cars facing +x, up +y, sides +-z, in the unit cube):
-//   0 band    front, bonnet, windscreen, roof, rear window, boot, tail: s = arc length along the
-//             profile (the side view's box), v = -z
-//   1 left    the +z side, |n_z| > 0.5 and p_z above the box centre: (x, y)
-//   2 right   the -z side, likewise: (-x, y)
-//   3 bottom  the underside, n_y < -0.5 below the box centre: (x, z)
-// Every chart is seen from outside the car: its UV triangles keep the surface's orientation
-// (counter-clockwise about the outward normal stays counter-clockwise), so no image is mirrored.
-// A side or bottom chart is chosen by where the point is, not only by its normal, so the inner
-// skin of a side window lands on its own side's chart, under the outer skin.
-// Every coordinate is first scaled per axis to the shape's bounding box of points, then to a
-// typical car's half extents (kCarHalfExtents in prior_cars.cpp): long and short, tall and flat
-// cars all start from one layout, which is what makes the starting maps aligned.
+// Charts (cars facing +x, up +y, sides +-z, in the unit cube): 0 the left half (p_z above the
+// box centre), 1 the right half. The UV target is one continuous function of position, the same
+// for both charts, so the learner's one UV mapper can follow it: the two halves meet where the
+// charts meet, along the middle of the roof, bonnet and underside (the fold between the two
+// chart images, as the top and bottom charts of the paper's priors meet at the car's rim).
+//
+// With x^, y^, z^ the point scaled to the shape's box of points ([-1, 1] per axis):
+//   (X, Y) = (a x^, b y^)                  the side view on a typical car's half extents a, b
+//   d      = c (1 - |z^|)                  the depth below the near side, c the typical half width
+//   uv     = (X, Y) + d nu                 nu the outward normal of the rounded box
+//                                          |x^|^4 + |y^|^4 (pointing up on the roof, forward on
+//                                          the nose), 0 at the centre of the side view
+// The right half is seen mirrored (seen from the left through the car), the price of one
+// continuous target.
 #include <string>
 
 #include "auvnet/geometry/prior.h"
@@ -24,8 +27,8 @@
 namespace auvnet::geometry {
 
 //   cloud    #P points with unit normals, car facing +x, up +y, in the unit cube
-//   returns  masks #P by 4 one-hot (columns above), uv #P by 2
+//   returns  masks #P by 2 one-hot (left, right), uv #P by 2
 // Throws GeometryError naming `shape` on bad input (see check_prior_input).
-PriorTargets car_band_prior(const PointCloud& cloud, const std::string& shape);
+PriorTargets car_sides_prior(const PointCloud& cloud, const std::string& shape);
 
 }  // namespace auvnet::geometry

@@ -1,5 +1,7 @@
 #include "auvnet/learn/losses.h"
 
+#include <array>
+
 namespace auvnet::learn {
 
 namespace {
@@ -28,6 +30,28 @@ torch::Tensor smoothness(const AuvNetOutput& out, const BatchTargets& truth, con
   return (per_anchor * batch.anchor_weight).mean();
 }
 
+torch::Tensor fold_penalty(const AuvNetOutput& out, const BatchTargets& truth, const Batch& batch, const torch::Tensor& masks) {
+  const int64_t a = batch.anchors, k = batch.per_anchor;
+  if (a == 0 || k < 2) return torch::zeros({}, truth.points.options());
+  // Anchor a's triangles: (a, neighbour j, neighbour j + 1) for j < k - 1.
+  auto corners = [&](const torch::Tensor& x) {
+    const torch::Tensor anchor = x.slice(0, 0, a).unsqueeze(1);                                            // [A, 1, d]
+    const torch::Tensor around = x.slice(0, batch.neighbour_start, batch.neighbour_start + a * k).reshape({a, k, x.size(1)});
+    return std::array<torch::Tensor, 3>{anchor, around.slice(1, 0, k - 1), around.slice(1, 1, k)};        // [A, k-1, d]
+  };
+  const auto p = corners(truth.points), q = corners(out.uv), m = corners(masks.detach());
+  const torch::Tensor normal = truth.normals.slice(0, 0, a).unsqueeze(1);
+  const torch::Tensor area3 = (torch::cross(p[1] - p[0], p[2] - p[0], 2) * normal).sum(2);                   // [A, k-1]
+  const torch::Tensor e1 = q[1] - q[0], e2 = q[2] - q[0];
+  const torch::Tensor area2 = e1.select(2, 0) * e2.select(2, 1) - e1.select(2, 1) * e2.select(2, 0);        // [A, k-1]
+  const torch::Tensor valid = batch.neighbour_valid.slice(1, 0, k - 1) * batch.neighbour_valid.slice(1, 1, k);
+  const torch::Tensor weight = m[0] * m[1] * m[2] * valid.unsqueeze(2);                                       // [A, k-1, K]
+  const torch::Tensor agree = (area2 * torch::sign(area3)).unsqueeze(2);                                     // > 0: same orientation
+  const torch::Tensor orientation = torch::where((weight * agree).sum(torch::IntArrayRef{0, 1}) >= 0, 1.0, -1.0).detach();     // [K]
+  const torch::Tensor folded = (weight * torch::relu(-orientation * agree)).sum();
+  return folded / (weight * area3.abs().unsqueeze(2)).sum().clamp_min(1e-12);
+}
+
 torch::Tensor prior_loss(const AuvNetOutput& out, const BatchTargets& truth) {
   if (!truth.prior_masks.defined()) return torch::zeros({}, out.uv.options());
   const bool two_charts = out.masks.size(1) == 2;
@@ -39,7 +63,7 @@ torch::Tensor prior_loss(const AuvNetOutput& out, const BatchTargets& truth) {
 }  // namespace
 
 torch::Tensor LossTerms::total(const LossWeights& w) const {
-  return w.color * color + w.normal * normal + w.xyz * xyz + w.smooth * smooth + w.prior * prior;
+  return w.color * color + w.normal * normal + w.xyz * xyz + w.smooth * smooth + w.prior * prior + w.fold * fold;
 }
 
 BatchTargets BatchTargets::gather(const TrainingShape& shape, const Batch& batch) {
@@ -55,6 +79,7 @@ LossTerms compute_losses(const AuvNetOutput& out, const BatchTargets& truth, con
   terms.xyz = masked_mse(out, masks, 6, truth.points + 0.5);
   terms.smooth = smoothness(out, truth, batch);
   terms.prior = prior_loss(out, truth);
+  terms.fold = fold_penalty(out, truth, batch, masks);
   return terms;
 }
 

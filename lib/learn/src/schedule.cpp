@@ -74,7 +74,7 @@ void Schedule::validate() const {
     if (st.epochs < 1) throw LearnError(where + "epochs must be at least 1");
     if (st.prior_epochs > st.epochs) throw LearnError(where + "prior_epochs exceeds the stage's epochs");
     const LossWeights& w = st.weights;
-    for (double v : {w.color, w.normal, w.xyz, w.smooth, w.prior}) {
+    for (double v : {w.color, w.normal, w.xyz, w.smooth, w.prior, w.fold}) {
       if (!(v >= 0) || !std::isfinite(v)) throw LearnError(where + "loss weights must be finite and non-negative");
     }
   }

@@ -96,8 +96,8 @@ EpochReport Trainer::finish_epoch() {
   report.stage = schedule_.stage_of(epoch_);
   report.weights = schedule_.weights_at(epoch_);
   report.color = s[0] / steps, report.normal = s[1] / steps, report.xyz = s[2] / steps;
-  report.smooth = s[3] / steps, report.prior = s[4] / steps, report.total = s[5] / steps;
-  report.seconds = s[6];
+  report.smooth = s[3] / steps, report.prior = s[4] / steps, report.fold = s[5] / steps, report.total = s[6] / steps;
+  report.seconds = s[7];
   sums_.zero_();
   ++epoch_;
   step_ = 0;
@@ -116,9 +116,9 @@ bool Trainer::train(const TrainCallbacks& callbacks) {
       const LossTerms t = step(shape, weights, step_seed(options_.seed, epoch_, step_));
       const double seconds = clock.elapsed();
       const torch::Tensor values =
-          torch::stack({t.color, t.normal, t.xyz, t.smooth, t.prior, t.total(weights_for(shape, weights))});
-      sums_.slice(0, 0, 6) += values.detach().to(torch::kCPU, torch::kFloat64);
-      sums_[6] += seconds;
+          torch::stack({t.color, t.normal, t.xyz, t.smooth, t.prior, t.fold, t.total(weights_for(shape, weights))});
+      sums_.slice(0, 0, 7) += values.detach().to(torch::kCPU, torch::kFloat64);
+      sums_[7] += seconds;
       ++step_;
       if (callbacks.on_step) callbacks.on_step(step_, steps);
     }
@@ -181,6 +181,8 @@ std::map<std::string, std::string> Trainer::load(const fs::path& file) {
   torch::Tensor sums;
   archive.read("sums", sums);
   sums_ = sums.to(torch::kCPU, torch::kFloat64);
+  // A checkpoint from before the fold term has no sum for it: insert one (the epoch's fold so far is 0).
+  if (sums_.size(0) == 7) sums_ = torch::cat({sums_.slice(0, 0, 5), torch::zeros({1}, sums_.options()), sums_.slice(0, 5, 7)});
   epoch_ = static_cast<int>(epoch.toInt());
   step_ = static_cast<int>(step.toInt());
   std::map<std::string, std::string> metadata;

@@ -155,12 +155,13 @@ Stage read_stage(const TableReader& t) {
   const toml::table* weights = t.table("weights");
   if (weights == nullptr) t.fail("needs 'weights'");
   const TableReader w(*weights, "weights", t.file());
-  w.allow({"color", "normal", "xyz", "smooth", "prior"});
+  w.allow({"color", "normal", "xyz", "smooth", "prior", "fold"});
   w.number("color", stage.weights.color);
   w.number("normal", stage.weights.normal);
   w.number("xyz", stage.weights.xyz);
   w.number("smooth", stage.weights.smooth);
   w.number("prior", stage.weights.prior);
+  w.number("fold", stage.weights.fold);
   return stage;
 }
 

@@ -15,8 +15,8 @@ namespace {
 void append_log(const fs::path& log, const EpochReport& r) {
   const nlohmann::json line = {
       {"epoch", r.epoch}, {"stage", r.stage + 1}, {"color", r.color}, {"normal", r.normal}, {"xyz", r.xyz},
-      {"smooth", r.smooth}, {"prior", r.prior}, {"total", r.total},
-      {"weights", {r.weights.color, r.weights.normal, r.weights.xyz, r.weights.smooth, r.weights.prior}},
+      {"smooth", r.smooth}, {"prior", r.prior}, {"fold", r.fold}, {"total", r.total},
+      {"weights", {r.weights.color, r.weights.normal, r.weights.xyz, r.weights.smooth, r.weights.prior, r.weights.fold}},
       {"seconds", r.seconds}};
   std::ofstream(log, std::ios::app) << line.dump() << "\n";
 }
@@ -47,8 +47,8 @@ FitResult train_run(Trainer& trainer, const LearnPreset& preset, const fs::path&
     append_log(run / "losses.jsonl", report);
     if (!shown.empty()) write_previews(trainer.model(), shown, run / "previews", report.epoch + 1);
     if ((report.epoch + 1) % trainer.options().checkpoint_every == 0) checkpoint();
-    if (trainer.schedule().ends_stage(report.epoch) && callbacks.message) report_charts(trainer, report.stage, callbacks.message);
     if (callbacks.on_epoch) callbacks.on_epoch(report);
+    if (trainer.schedule().ends_stage(report.epoch) && callbacks.message) report_charts(trainer, report.stage, callbacks.message);
   };
   const bool finished = trainer.train(loop);
   checkpoint();

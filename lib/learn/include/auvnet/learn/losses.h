@@ -1,5 +1,6 @@
 #pragma once
-// The five loss terms of the paper (Sec. 3.2, supplementary Sec. 2) for one step.
+// The five loss terms of the paper (Sec. 3.2, supplementary Sec. 2) for one step, and a fold
+// penalty beyond it.
 #include <torch/torch.h>
 
 #include "auvnet/learn/auv_net.h"
@@ -7,13 +8,13 @@
 
 namespace auvnet::learn {
 
-// {w_c, w_n, w_x, w_s, w_p}
+// {w_c, w_n, w_x, w_s, w_p, w_f}
 struct LossWeights {
-  double color = 1, normal = 1, xyz = 1, smooth = 1, prior = 0;
+  double color = 1, normal = 1, xyz = 1, smooth = 1, prior = 0, fold = 0;
 };
 
 struct LossTerms {
-  torch::Tensor color, normal, xyz, smooth, prior;  // scalars
+  torch::Tensor color, normal, xyz, smooth, prior, fold;  // scalars
   torch::Tensor total(const LossWeights& w) const;
 };
 
@@ -33,6 +34,12 @@ struct BatchTargets {
 // - prior: mean over points of the mask error plus |uv - uv target|^2; two charts use the one
 //   sigmoid's error (m - n)^2 as in the paper, four charts the sum over the four masks.
 //   Zero when the shape has no prior targets.
+// - fold (beyond the paper): the share of UV area that is folded over. Each anchor and two of its
+//   neighbours make a small surface triangle; its UV triangle's signed area is compared with the
+//   3D triangle's signed area about the anchor's normal. Within each chart (weighted by the three
+//   points' masks, without gradient) the orientation most of the chart's area has is the right
+//   one, and the term is the UV area of the triangles with the other, over the charts' 3D area:
+//   0 for a map that keeps every chart's orientation, up to about 1 for one that flips it all.
 LossTerms compute_losses(const AuvNetOutput& out, const BatchTargets& truth, const Batch& batch, bool prior_active);
 
 }  // namespace auvnet::learn

@@ -35,7 +35,7 @@ struct EpochReport {
   int epoch = 0;  // 0-based
   int stage = 0;  // 0-based
   LossWeights weights;
-  double color = 0, normal = 0, xyz = 0, smooth = 0, prior = 0, total = 0;
+  double color = 0, normal = 0, xyz = 0, smooth = 0, prior = 0, fold = 0, total = 0;
   double seconds = 0;
 };
 
@@ -90,7 +90,7 @@ class Trainer {
   int epoch_ = 0;
   int step_ = 0;
   // Sums over the current epoch's finished steps: color, normal, xyz, smooth, prior, total, seconds.
-  torch::Tensor sums_ = torch::zeros({7}, torch::kFloat64);
+  torch::Tensor sums_ = torch::zeros({8}, torch::kFloat64);  // the six terms, the total, seconds
 };
 
 // Loads the model parameters of a checkpoint written by Trainer::save into `model` (in place, so
