@@ -85,7 +85,15 @@ int main(int argc, char** argv) {
   app.add_option("--splat-points", splat_points, "Points splatted per shape by the alternative")->capture_default_str();
   app.add_option("--samples", samples, "Points per shape for the round-trip error")->capture_default_str();
   app.add_option("--threads", threads, "LibTorch threads")->capture_default_str();
+  bool raw_uv = false;
+  app.add_flag("--raw-uv", raw_uv, "The raw learned UVs (auv-export --raw-uv), not the fold-free charts");
+  app.add_option("--fidelity", options.untangle.fidelity, "Fold-free step: weight holding the learned UVs")
+      ->capture_default_str();
+  bool per_component = false;
+  app.add_flag("--per-component", per_component, "Fold-free step: orientation per connected component, not per chart");
   CLI11_PARSE(app, argc, argv);
+  options.fold_free = !raw_uv;
+  if (per_component) options.untangle.orientation = auvnet::geometry::UntangleOrientation::component;
 
   const tex::SurfaceMapper mapper(run, threads);
   if (dataset.empty()) dataset = mapper.dataset();
