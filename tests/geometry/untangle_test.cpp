@@ -221,3 +221,18 @@ TEST(Untangle, RepeatedCornersAreLeftOutAndCounted) {
   EXPECT_EQ(report.bad_before, 0);
   EXPECT_EQ(UV, g.UV);
 }
+
+TEST(Untangle, SameResultWithAnyThreadCount) {
+  const int n = 70;  // 9800 faces, all of them free: the evaluation is split over threads
+  Grid g = grid(n);
+  tangle(g, n);
+  geo::UntangleOptions options;
+  options.rings = 2 * n;
+  options.threads = 1;
+  geo::UntangleReport one;
+  const Eigen::MatrixXd UV = geo::untangle_uv(g.V, g.F, g.UV, g.F, options, &one);
+  EXPECT_EQ(one.bad_after, 0);
+  EXPECT_EQ(one.moved_vertices, g.UV.rows());
+  options.threads = 3;
+  EXPECT_EQ(geo::untangle_uv(g.V, g.F, g.UV, g.F, options), UV);
+}

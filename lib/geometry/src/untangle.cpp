@@ -292,29 +292,30 @@ class Energy {
     ++evaluations;
     g.setZero(x.size());
     const size_t faces = active_.size();
-    const int threads = faces >= 8192 ? std::max(1, o_.threads) : 1;
-    std::vector<Eigen::VectorXd> grads(static_cast<size_t>(threads));
-    std::vector<double> energy(static_cast<size_t>(threads), 0.0), dmin(static_cast<size_t>(threads), INFINITY);
-    std::vector<long> inverted(static_cast<size_t>(threads), 0);
-    auto work = [&](int t) {
-      Eigen::VectorXd& G = t == 0 ? g : grads[static_cast<size_t>(t)];
-      if (t > 0) G.setZero(x.size());
-      const size_t begin = faces * static_cast<size_t>(t) / static_cast<size_t>(threads);
-      const size_t end = faces * static_cast<size_t>(t + 1) / static_cast<size_t>(threads);
+    // A fixed split into chunks, summed in chunk order: the same sums whatever the thread count.
+    const int chunks = faces >= 8192 ? 8 : 1;
+    const int threads = std::min(chunks, std::max(1, o_.threads));
+    std::vector<Eigen::VectorXd> grads(static_cast<size_t>(chunks));
+    std::vector<double> energy(static_cast<size_t>(chunks), 0.0), dmin(static_cast<size_t>(chunks), INFINITY);
+    std::vector<long> inverted(static_cast<size_t>(chunks), 0);
+    auto chunk = [&](int c) {
+      Eigen::VectorXd& G = c == 0 ? g : grads[static_cast<size_t>(c)];
+      if (c > 0) G.setZero(x.size());
+      const size_t begin = faces * static_cast<size_t>(c) / static_cast<size_t>(chunks);
+      const size_t end = faces * static_cast<size_t>(c + 1) / static_cast<size_t>(chunks);
       for (size_t i = begin; i < end; ++i) {
-        energy[static_cast<size_t>(t)] += face_term(p_.faces[static_cast<size_t>(active_[i])], G,
-                                                    &dmin[static_cast<size_t>(t)], &inverted[static_cast<size_t>(t)]);
+        energy[static_cast<size_t>(c)] += face_term(p_.faces[static_cast<size_t>(active_[i])], G,
+                                                    &dmin[static_cast<size_t>(c)], &inverted[static_cast<size_t>(c)]);
       }
     };
-    if (threads == 1) {
-      work(0);
-    } else {
-      std::vector<std::thread> pool;
-      for (int t = 1; t < threads; ++t) pool.emplace_back(work, t);
-      work(0);
-      for (std::thread& thread : pool) thread.join();
-      for (int t = 1; t < threads; ++t) g += grads[static_cast<size_t>(t)];
-    }
+    auto work = [&](int t) {
+      for (int c = t; c < chunks; c += threads) chunk(c);
+    };
+    std::vector<std::thread> pool;
+    for (int t = 1; t < threads; ++t) pool.emplace_back(work, t);
+    work(0);
+    for (std::thread& thread : pool) thread.join();
+    for (int c = 1; c < chunks; ++c) g += grads[static_cast<size_t>(c)];
     double total = std::accumulate(energy.begin(), energy.end(), 0.0);
     detmin = *std::min_element(dmin.begin(), dmin.end());
     this->inverted = std::accumulate(inverted.begin(), inverted.end(), 0L);

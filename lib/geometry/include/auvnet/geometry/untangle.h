@@ -54,7 +54,7 @@ struct UntangleOptions {
   Eigen::Vector2d box_lo = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity());
   Eigen::Vector2d box_hi = Eigen::Vector2d::Constant(-std::numeric_limits<double>::infinity());
   double box_weight = 100.0;
-  int threads = 1;  // threads over triangles for one energy evaluation
+  int threads = 1;  // threads over triangles for one energy evaluation (the result does not depend on it)
 };
 
 struct UntangleReport {
