@@ -39,7 +39,7 @@ enum class UntangleOrientation {
 };
 
 struct UntangleOptions {
-  double fidelity = 1.0;        // weight of the term that holds vertices at their given UV
+  double fidelity = 3.0;        // weight of the term that holds vertices at their given UV
   double theta = 1.0 / 128.0;   // share of the area term in f_eps (the paper's value)
   double max_aspect = 10.0;     // reference triangles more elongated than this become equilateral
   int rings = 2;                // vertex rings around bad triangles free to move in the first attempt
