@@ -236,3 +236,19 @@ TEST(Untangle, SameResultWithAnyThreadCount) {
   options.threads = 3;
   EXPECT_EQ(geo::untangle_uv(g.V, g.F, g.UV, g.F, options), UV);
 }
+
+TEST(Untangle, WorkLimitBoundsTheEffort) {
+  const int n = 10;
+  Grid g = grid(n);
+  tangle(g, n);
+  geo::UntangleOptions options;
+  options.work_limit = 0;  // no work at all: the folds stay, and are reported
+  geo::UntangleReport report;
+  const Eigen::MatrixXd UV = geo::untangle_uv(g.V, g.F, g.UV, g.F, options, &report);
+  EXPECT_EQ(UV, g.UV);
+  EXPECT_GT(report.bad_after, 0);
+  EXPECT_EQ(report.bad_after, report.bad_before);
+  options.work_limit = 2e4;  // a little: stops early
+  geo::untangle_uv(g.V, g.F, g.UV, g.F, options, &report);
+  EXPECT_LT(report.evaluations, 400);
+}

@@ -338,6 +338,7 @@ class Energy {
   double detmin = INFINITY;
   long inverted = 0;
   int evaluations = 0;
+  size_t active_faces() const { return active_.size(); }
 
  private:
   // Normalised distance outside the box (signed per axis, 0 inside).
@@ -388,14 +389,14 @@ class Energy {
 };
 
 // L-BFGS (memory 8) with a backtracking Armijo line search; x is left at the best point found.
-void minimise(Energy& energy, Eigen::VectorXd& x, int max_iterations) {
+void minimise(Energy& energy, Eigen::VectorXd& x, int max_iterations, int max_evaluations) {
   constexpr int memory = 8;
   std::deque<Eigen::VectorXd> S, Y;
   std::deque<double> rho;
   Eigen::VectorXd g, g_new, x_new, d;
   double f = energy(x, g);
   int slow = 0;
-  for (int it = 0; it < max_iterations; ++it) {
+  for (int it = 0; it < max_iterations && energy.evaluations < max_evaluations; ++it) {
     if (g.lpNorm<Eigen::Infinity>() < 1e-6) break;
     // Two-loop recursion.
     d = -g;
@@ -544,8 +545,9 @@ Eigen::MatrixXd untangle_uv(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F, 
   r.bad_before = static_cast<long>(initially_bad.size());
   std::vector<int> bad = initially_bad;
   int rings = std::max(0, options.rings);
+  double work = 0;   // face terms evaluated so far
   double eps = 1.0;  // carried from one attempt to the next: a larger region starts where the last stopped
-  for (int attempt = 0; attempt < options.attempts && !bad.empty(); ++attempt) {
+  for (int attempt = 0; attempt < options.attempts && !bad.empty() && work < options.work_limit; ++attempt) {
     std::vector<int> free;
     if (attempt + 1 == options.attempts) {
       free.resize(X.size());
@@ -560,13 +562,16 @@ Eigen::MatrixXd untangle_uv(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F, 
     r.moved_vertices = static_cast<long>(free.size());
     Energy energy(p, options, X, free);
     Eigen::VectorXd x = energy.get(), g;
+    // What is left of the work limit, in evaluations of this region's energy.
+    const int budget = static_cast<int>(std::min<double>(
+        1e9, std::max(0.0, options.work_limit - work) / static_cast<double>(std::max<size_t>(1, energy.active_faces()))));
     energy.eps = eps;
     long best_inverted = std::numeric_limits<long>::max();
     int stalled = 0;
-    for (int outer = 0; outer < options.outer_iterations; ++outer) {
+    for (int outer = 0; outer < options.outer_iterations && energy.evaluations < budget; ++outer) {
       ++r.outer_iterations;
       const double before = energy(x, g);
-      minimise(energy, x, options.inner_iterations);
+      minimise(energy, x, options.inner_iterations, budget);
       const double after = energy(x, g);
       if (energy.inverted == 0 && std::abs(before - after) <= options.settle * std::abs(after)) break;
       // Folds that stay while eps is already small are for a larger region (or cannot be undone).
@@ -582,6 +587,7 @@ Eigen::MatrixXd untangle_uv(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F, 
     energy.set(x);
     eps = energy.eps;
     r.evaluations += energy.evaluations;
+    work += static_cast<double>(energy.evaluations) * static_cast<double>(energy.active_faces());
     bad = bad_faces(p, X);
   }
   r.bad_after = static_cast<long>(bad.size());

@@ -54,6 +54,9 @@ struct UntangleOptions {
   Eigen::Vector2d box_lo = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity());
   Eigen::Vector2d box_hi = Eigen::Vector2d::Constant(-std::numeric_limits<double>::infinity());
   double box_weight = 100.0;
+  // A bound on the time: face terms evaluated in all (about 25 ns each on one core, so 2e8 is some
+  // 5 s); folds still left then stay (UntangleReport::bad_after).
+  double work_limit = 2e8;
   int threads = 1;  // threads over triangles for one energy evaluation (the result does not depend on it)
 };
 
