@@ -117,13 +117,6 @@ ShapeEval evaluate_shape(const texture::SurfaceMapper& mapper, const texture::Ch
                     " stored points do not lie on the face they name in " + record.source.string() +
                     " (the mesh has changed since preprocessing?)");
   }
-  const texture::SurfaceMaps maps = mapper.map(record.voxels, shape.points, normals);
-  shape.learned_chart = texture::chart_of(maps.masks);
-  shape.learned_tex.resize(n, 2);
-  for (Eigen::Index i = 0; i < n; ++i) {
-    shape.learned_tex.row(i) = frames.to_texture(shape.learned_chart[i], maps.uv.row(i).transpose()).transpose();
-  }
-
   // UV quality of the aligned mesh, the one auv-export writes (fold-free charts, or the raw UVs).
   texture::TextureOptions texture_options;
   texture_options.size = options.label_size;
@@ -139,6 +132,21 @@ ShapeEval evaluate_shape(const texture::SurfaceMapper& mapper, const texture::Ch
   for (Eigen::Index i = 0; i < n; ++i) point_faces[i] = record.cloud.face[picked[static_cast<size_t>(i)]];
   const OverlapResult overlap = mesh_overlap(aligned.mesh, shape.points, point_faces, mapper.charts(),
                                              options.overlap_resolution, options.overlap_distance);
+  // Where the learned map puts the points: read through the aligned mesh, as the exported files
+  // hold it (so the fold-free step's effect on alignment is measured too); a point not on its face
+  // (at most 1 %, checked above) takes the UV mapper's own value.
+  const texture::PointTexels located = texture::locate_points(aligned.mesh, shape.points, point_faces);
+  const texture::SurfaceMaps maps = mapper.map(record.voxels, shape.points, normals);
+  shape.learned_chart = texture::chart_of(maps.masks);
+  shape.learned_tex.resize(n, 2);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    if (located.chart[i] >= 0) {
+      shape.learned_chart[i] = located.chart[i];
+      shape.learned_tex.row(i) = located.tex.row(i);
+    } else {
+      shape.learned_tex.row(i) = frames.to_texture(shape.learned_chart[i], maps.uv.row(i).transpose()).transpose();
+    }
+  }
   shape.quality = {area.mean, area.p95, angle.mean, angle.p95, flips.flipped, flips.collapsed,
                    overlap.total, overlap.per_chart, {}};
   for (const texture::ChartTexture& chart : aligned.charts) {

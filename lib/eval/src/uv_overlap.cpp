@@ -4,7 +4,7 @@
 #include <string>
 
 #include "auvnet/eval/error.h"
-#include "auvnet/geometry/surface_point.h"
+#include "auvnet/texture/aligned_shape.h"
 
 namespace auvnet::eval {
 
@@ -55,22 +55,19 @@ OverlapResult mesh_overlap(const geometry::Mesh& aligned, const Eigen::MatrixXd&
   if (aligned.FUV.rows() != aligned.F.rows() || aligned.FM.size() != aligned.F.rows()) {
     throw EvalError("mesh_overlap: the mesh has no UV faces or charts for its faces");
   }
+  const texture::PointTexels located = texture::locate_points(aligned, points, face);
   std::vector<Eigen::Index> kept;
   for (Eigen::Index i = 0; i < points.rows(); ++i) {
-    if (face[i] >= 0 && face[i] < aligned.F.rows()) kept.push_back(i);
+    if (located.chart[i] >= 0) kept.push_back(i);
   }
   const Eigen::Index n = static_cast<Eigen::Index>(kept.size());
   Eigen::MatrixXd at(n, 3), tex(n, 2);
   Eigen::VectorXi chart(n);
   for (Eigen::Index j = 0; j < n; ++j) {
     const Eigen::Index i = kept[static_cast<size_t>(j)];
-    const int f = face[i];
     at.row(j) = points.row(i);
-    const Eigen::Vector3d b = geometry::barycentric(aligned, f, points.row(i).transpose());
-    Eigen::Vector2d uv = Eigen::Vector2d::Zero();
-    for (int c = 0; c < 3; ++c) uv += b[c] * aligned.UV.row(aligned.FUV(f, c)).transpose();
-    tex.row(j) = uv.transpose();
-    chart[j] = aligned.FM[f];
+    tex.row(j) = located.tex.row(i);
+    chart[j] = located.chart[i];
   }
   return texel_overlap(at, chart, tex, charts, resolution, distance);
 }

@@ -8,6 +8,22 @@
 
 namespace auvnet::texture {
 
+PointTexels locate_points(const geometry::Mesh& aligned, const Eigen::MatrixXd& points, const Eigen::VectorXi& face) {
+  PointTexels located;
+  located.chart = Eigen::VectorXi::Constant(points.rows(), -1);
+  located.tex = Eigen::MatrixXd::Zero(points.rows(), 2);
+  for (Eigen::Index i = 0; i < points.rows(); ++i) {
+    const int f = face[i];
+    if (f < 0 || f >= aligned.F.rows()) continue;
+    const Eigen::Vector3d b = geometry::barycentric(aligned, f, points.row(i).transpose());
+    Eigen::Vector2d uv = Eigen::Vector2d::Zero();
+    for (int c = 0; c < 3; ++c) uv += b[c] * aligned.UV.row(aligned.FUV(f, c)).transpose();
+    located.tex.row(i) = uv.transpose();
+    located.chart[i] = aligned.FM[f];
+  }
+  return located;
+}
+
 std::string chart_image_name(int chart) { return "chart-" + std::to_string(chart) + ".png"; }
 
 AlignedShape align_shape(const SurfaceMapper& mapper, const ChartFrames& frames, const geometry::VoxelGrid& voxels,

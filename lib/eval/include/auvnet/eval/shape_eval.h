@@ -37,7 +37,7 @@ struct ShapeEval {
   Eigen::MatrixXd points;             // #P by 3 in the normalised frame
   Eigen::VectorXi truth;              // #P part label (-1: unlabelled)
   Eigen::VectorXi learned_chart, prior_chart;  // #P
-  Eigen::MatrixXd learned_tex;        // #P by 2 in the run's chart frames ([0, 1])
+  Eigen::MatrixXd learned_tex;        // #P by 2 in the run's chart frames ([0, 1]), read through the aligned mesh
   Eigen::MatrixXd prior_uv;           // #P by 2 the prior's UV target (its frame is fitted later)
   UvQuality quality;
   // Kept for a shape that serves as exemplar: the aligned mesh and the prior's map of the mesh.

@@ -30,6 +30,16 @@ struct AlignedShape {
 AlignedShape align_shape(const SurfaceMapper& mapper, const ChartFrames& frames, const geometry::VoxelGrid& voxels,
                          const geometry::Mesh& mesh, const TextureOptions& options);
 
+// Where points on an aligned mesh land in its chart images: each point's chart (its face's) and
+// texture coordinate (its face's UVs at the point's barycentric coordinates).
+//   aligned  a mesh with UV, FUV and FM (align_shape's)
+//   points   #P by 3 on the mesh, face #P the face each lies on (-1 or out of range: not located)
+struct PointTexels {
+  Eigen::VectorXi chart;  // #P chart, -1 where the point was not located
+  Eigen::MatrixXd tex;    // #P by 2 texture coordinates in [0, 1] (0 where not located)
+};
+PointTexels locate_points(const geometry::Mesh& aligned, const Eigen::MatrixXd& points, const Eigen::VectorXi& face);
+
 // "chart-K.png": the file name of chart K's image beside an exported mesh.
 std::string chart_image_name(int chart);
 
