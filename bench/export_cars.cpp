@@ -15,6 +15,7 @@
 #include "auvnet/geometry/texture_fill.h"
 #include "auvnet/texture/aligned_shape.h"
 #include "auvnet/texture/round_trip.h"
+#include "median.h"
 
 namespace fs = std::filesystem;
 namespace geo = auvnet::geometry;
@@ -22,10 +23,7 @@ namespace tex = auvnet::texture;
 
 namespace {
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0.0 : v[v.size() / 2];
-}
+using auvnet::bench::median;
 
 // The splatting alternative: `count` area-uniform coloured points, each added to the texel its
 // interpolated UV falls in (the mean where several land), then the same gutter and inpainting.

@@ -18,10 +18,13 @@
 #include "auvnet/learn/io/preset_file.h"
 #include "auvnet/learn/io/training_set_file.h"
 #include "auvnet/learn/trainer.h"
+#include "median.h"
 
 namespace learn = auvnet::learn;
 
 namespace {
+
+using auvnet::bench::median;
 
 constexpr int kWindow = 50;  // steps per printed mean
 
@@ -53,11 +56,6 @@ double tail_mean(const std::vector<double>& v) {
   double sum = 0;
   for (size_t i = v.size() - n; i < v.size(); ++i) sum += v[i];
   return sum / static_cast<double>(n);
-}
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
 }
 
 }  // namespace

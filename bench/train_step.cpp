@@ -18,10 +18,13 @@
 
 #include "auvnet/common/stopwatch.h"
 #include "auvnet/learn/trainer.h"
+#include "median.h"
 
 namespace learn = auvnet::learn;
 
 namespace {
+
+using auvnet::bench::median;
 
 // A sphere of radius 0.45 sampled on a latitude-longitude grid, so each point's neighbours are
 // known without a search: the 8 grid cells around it.
@@ -58,11 +61,6 @@ learn::TrainingShape grid_sphere(int rows, int cols, int resolution) {
   const torch::Tensor cell = ((s.points + 0.5) * resolution).floor().to(torch::kInt64);
   s.voxels.index_put_({0, cell.select(1, 0), cell.select(1, 1), cell.select(1, 2)}, 1.0);
   return s;
-}
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
 }
 
 }  // namespace

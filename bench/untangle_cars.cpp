@@ -13,6 +13,7 @@
 #include "auvnet/geometry/shape_mesh.h"
 #include "auvnet/texture/aligned_shape.h"
 #include "auvnet/texture/fold_free.h"
+#include "median.h"
 
 namespace fs = std::filesystem;
 namespace geo = auvnet::geometry;
@@ -21,10 +22,7 @@ namespace ev = auvnet::eval;
 
 namespace {
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0.0 : v[v.size() / 2];
-}
+using auvnet::bench::median;
 
 struct Quality {
   double flipped = 0, collapsed = 0, overlap = 0, area = 0, angle = 0;
