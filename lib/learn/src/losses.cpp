@@ -16,14 +16,21 @@ torch::Tensor masked_mse(const AuvNetOutput& out, const torch::Tensor& masks, in
   return per_point.mean();
 }
 
-torch::Tensor smoothness(const AuvNetOutput& out, const BatchTargets& truth, const Batch& batch) {
+// The batch's rows of x [N, d] as its anchors [A, 1, d] and their neighbours [A, k, d] (batch.h).
+struct Neighbourhoods {
+  torch::Tensor anchors, neighbours;
+};
+Neighbourhoods neighbourhoods(const torch::Tensor& x, const Batch& batch) {
   const int64_t a = batch.anchors, k = batch.per_anchor;
-  if (a == 0 || k == 0) return torch::zeros({}, truth.points.options());
+  return {x.slice(0, 0, a).unsqueeze(1),
+          x.slice(0, batch.neighbour_start, batch.neighbour_start + a * k).reshape({a, k, x.size(1)})};
+}
+
+torch::Tensor smoothness(const AuvNetOutput& out, const BatchTargets& truth, const Batch& batch) {
+  if (batch.anchors == 0 || batch.per_anchor == 0) return torch::zeros({}, truth.points.options());
   auto pairs = [&](const torch::Tensor& x) {
-    const torch::Tensor anchors = x.slice(0, 0, a).unsqueeze(1);                                   // [A, 1, d]
-    const torch::Tensor neighbours = x.slice(0, batch.neighbour_start, batch.neighbour_start + a * k)
-                                         .reshape({a, k, x.size(1)});                                // [A, k, d]
-    return (anchors - neighbours).norm(2, {2});                                                       // [A, k]
+    const Neighbourhoods n = neighbourhoods(x, batch);
+    return (n.anchors - n.neighbours).norm(2, {2});  // [A, k]
   };
   const torch::Tensor difference = (pairs(truth.points) - pairs(out.uv)).abs() * batch.neighbour_valid;
   const torch::Tensor per_anchor = difference.sum(1) / batch.neighbour_valid.sum(1).clamp_min(1.0);
@@ -35,9 +42,8 @@ torch::Tensor fold_penalty(const AuvNetOutput& out, const BatchTargets& truth, c
   if (a == 0 || k < 2) return torch::zeros({}, truth.points.options());
   // Anchor a's triangles: (a, neighbour j, neighbour j + 1) for j < k - 1.
   auto corners = [&](const torch::Tensor& x) {
-    const torch::Tensor anchor = x.slice(0, 0, a).unsqueeze(1);                                            // [A, 1, d]
-    const torch::Tensor around = x.slice(0, batch.neighbour_start, batch.neighbour_start + a * k).reshape({a, k, x.size(1)});
-    return std::array<torch::Tensor, 3>{anchor, around.slice(1, 0, k - 1), around.slice(1, 1, k)};        // [A, k-1, d]
+    const Neighbourhoods n = neighbourhoods(x, batch);
+    return std::array<torch::Tensor, 3>{n.anchors, n.neighbours.slice(1, 0, k - 1), n.neighbours.slice(1, 1, k)};  // [A, k-1, d]
   };
   const auto p = corners(truth.points), q = corners(out.uv), m = corners(masks.detach());
   const torch::Tensor normal = truth.normals.slice(0, 0, a).unsqueeze(1);

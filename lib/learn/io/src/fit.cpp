@@ -92,9 +92,11 @@ FitResult fit(const FitOptions& o, const FitCallbacks& callbacks) {
   training.seed = settings.seed;
   const Schedule scaled = preset.schedule.scaled(settings.epochs_scale);
   const Schedule schedule = scaled.with_min_prior_steps(training.min_prior_steps, static_cast<int>(shapes.size()));
-  if (schedule.stages.front().prior_epochs != scaled.stages.front().prior_epochs) {
-    say("the prior runs " + std::to_string(schedule.stages.front().prior_epochs) + " epochs instead of " +
-        std::to_string(scaled.stages.front().prior_epochs) + ": at least " + std::to_string(training.min_prior_steps) +
+  for (size_t s = 0; s < schedule.stages.size(); ++s) {
+    if (schedule.stages[s].prior_epochs == scaled.stages[s].prior_epochs) continue;
+    say(std::string(s == 0 ? "the prior" : "stage " + std::to_string(s + 1) + "'s prior") + " runs " +
+        std::to_string(schedule.stages[s].prior_epochs) + " epochs instead of " +
+        std::to_string(scaled.stages[s].prior_epochs) + ": at least " + std::to_string(training.min_prior_steps) +
         " steps (min_prior_steps) to split the charts");
   }
   Trainer trainer(preset.model, training, schedule, std::move(shapes), o.device);

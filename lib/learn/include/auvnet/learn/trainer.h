@@ -89,8 +89,8 @@ class Trainer {
   std::unique_ptr<torch::optim::Adam> optimizer_;
   int epoch_ = 0;
   int step_ = 0;
-  // Sums over the current epoch's finished steps: color, normal, xyz, smooth, prior, total, seconds.
-  torch::Tensor sums_ = torch::zeros({8}, torch::kFloat64);  // the six terms, the total, seconds
+  // Sums over the current epoch's finished steps: color, normal, xyz, smooth, prior, fold, total, seconds.
+  torch::Tensor sums_ = torch::zeros({8}, torch::kFloat64);
 };
 
 // Loads the model parameters of a checkpoint written by Trainer::save into `model` (in place, so
