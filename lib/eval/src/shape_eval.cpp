@@ -136,15 +136,18 @@ ShapeEval evaluate_shape(const texture::SurfaceMapper& mapper, const texture::Ch
   // hold it (so the fold-free step's effect on alignment is measured too); a point not on its face
   // (at most 1 %, checked above) takes the UV mapper's own value.
   const texture::PointTexels located = texture::locate_points(aligned.mesh, shape.points, point_faces);
-  const texture::SurfaceMaps maps = mapper.map(record.voxels, shape.points, normals);
-  shape.learned_chart = texture::chart_of(maps.masks);
-  shape.learned_tex.resize(n, 2);
-  for (Eigen::Index i = 0; i < n; ++i) {
-    if (located.chart[i] >= 0) {
-      shape.learned_chart[i] = located.chart[i];
-      shape.learned_tex.row(i) = located.tex.row(i);
-    } else {
-      shape.learned_tex.row(i) = frames.to_texture(shape.learned_chart[i], maps.uv.row(i).transpose()).transpose();
+  shape.learned_chart = located.chart;
+  shape.learned_tex = located.tex;
+  std::vector<Eigen::Index> unlocated;
+  for (Eigen::Index i = 0; i < n; ++i)
+    if (located.chart[i] < 0) unlocated.push_back(i);
+  if (!unlocated.empty()) {
+    const texture::SurfaceMaps maps = mapper.map(record.voxels, shape.points(unlocated, Eigen::all), normals(unlocated, Eigen::all));
+    const Eigen::VectorXi charts = texture::chart_of(maps.masks);
+    for (size_t j = 0; j < unlocated.size(); ++j) {
+      const Eigen::Index i = unlocated[j], row = static_cast<Eigen::Index>(j);
+      shape.learned_chart[i] = charts[row];
+      shape.learned_tex.row(i) = frames.to_texture(charts[row], maps.uv.row(row).transpose()).transpose();
     }
   }
   shape.quality = {area.mean, area.p95, angle.mean, angle.p95, flips.flipped, flips.collapsed,
