@@ -25,8 +25,11 @@ if(AUVNET_LEARN_ONLY)
   return()
 endif()
 
-# Real data shared beside the project (../shared/data); tests that need it skip when it is absent.
+# Real data shared beside the project (../shared/data); tests that need it skip when it is absent
+# (GTEST_SKIP with the reason, so ctest lists them as skipped). The README's sample data (data/samples)
+# is in the repository, so the tests that can use it always run.
 set(AUVNET_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data")
+set(AUVNET_SAMPLE_DATA_DIR "${PROJECT_SOURCE_DIR}/data/samples")
 
 add_executable(geometry_tests
   geometry/dataset_test.cpp
@@ -48,7 +51,8 @@ add_executable(geometry_tests
 )
 # src/: the tests of internal helpers (the chair seat height) include their private headers.
 target_include_directories(geometry_tests PRIVATE geometry ${PROJECT_SOURCE_DIR}/lib/geometry/src)
-target_compile_definitions(geometry_tests PRIVATE AUVNET_SHARED_DATA_DIR="${AUVNET_SHARED_DATA_DIR}")
+target_compile_definitions(geometry_tests PRIVATE AUVNET_SHARED_DATA_DIR="${AUVNET_SHARED_DATA_DIR}"
+  AUVNET_SAMPLE_DATA_DIR="${AUVNET_SAMPLE_DATA_DIR}")
 find_package(nlohmann_json CONFIG REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS imgcodecs)
 target_link_libraries(geometry_tests PRIVATE auvnet::geometry opencv_imgcodecs nlohmann_json::nlohmann_json
@@ -60,7 +64,7 @@ if(AUVNET_PYTHON)
   add_test(NAME reference_reader_reads_our_files
     COMMAND ${CMAKE_COMMAND} -E env AUVNET_PREPROCESS=$<TARGET_FILE:auv-preprocess>
             ${AUVNET_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/interop/read_with_h5py.py
-            ${CMAKE_CURRENT_BINARY_DIR}/interop ${AUVNET_SHARED_DATA_DIR})
+            ${CMAKE_CURRENT_BINARY_DIR}/interop ${AUVNET_SAMPLE_DATA_DIR})
 endif()
 
 # The library is meant to be linked into other mesh tools: install it, then build and run a
@@ -81,7 +85,8 @@ add_executable(learn_io_tests
 )
 target_include_directories(learn_io_tests PRIVATE geometry learn)
 target_compile_definitions(learn_io_tests PRIVATE
-  AUVNET_SHARED_DATA_DIR="${AUVNET_SHARED_DATA_DIR}" AUVNET_SOURCE_CONFIG_DIR="${AUVNET_SOURCE_CONFIG_DIR}")
+  AUVNET_SHARED_DATA_DIR="${AUVNET_SHARED_DATA_DIR}" AUVNET_SAMPLE_DATA_DIR="${AUVNET_SAMPLE_DATA_DIR}"
+  AUVNET_SOURCE_CONFIG_DIR="${AUVNET_SOURCE_CONFIG_DIR}")
 target_link_libraries(learn_io_tests PRIVATE auvnet::learn_io auvnet::geometry opencv_core opencv_imgcodecs GTest::gtest GTest::gtest_main)
 gtest_discover_tests(learn_io_tests DISCOVERY_TIMEOUT 120)
 

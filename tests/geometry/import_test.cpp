@@ -94,9 +94,8 @@ TEST(Import, TextureGivenForAnObjThatNamesNone) {
 }
 
 TEST(Import, SpotWithItsTexture) {
-  const auto data = auvnet::test::shared_data();
-  if (data.empty()) GTEST_SKIP() << "shared data not found";
-  const geo::Mesh mesh = geo::load_mesh(data / "spot/spot_triangulated.obj", {data / "spot/spot_texture.png", {}});
+  const std::filesystem::path spot = std::filesystem::path(AUVNET_SAMPLE_DATA_DIR) / "spot";  // bundled
+  const geo::Mesh mesh = geo::load_mesh(spot / "spot_triangulated.obj", {spot / "spot_texture.png", {}});
   EXPECT_EQ(mesh.F.rows(), 5856);
   EXPECT_TRUE(mesh.has_uvs());
   EXPECT_EQ(mesh.materials[0].texture.cols, 1024);

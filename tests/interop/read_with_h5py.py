@@ -2,7 +2,7 @@
 code reads its own: h5py, the dataset names and shapes, a contiguous slice of points, and the
 voxel grid transposed to channels-first.
 
-usage: read_with_h5py.py WORK_DIR SHARED_DATA_DIR   (env AUVNET_PREPROCESS: the tool)
+usage: read_with_h5py.py WORK_DIR SAMPLE_DATA_DIR (data/samples)   (env AUVNET_PREPROCESS: the tool)
 """
 import os
 import shutil
@@ -14,10 +14,7 @@ import numpy as np
 
 work, data = sys.argv[1], sys.argv[2]
 shutil.rmtree(work, ignore_errors=True)
-mesh = os.path.join(data, "cars-vdrift", "350Z", "model.obj")
-if not os.path.exists(mesh):
-    print("shared data not found, skipped")
-    sys.exit(0)
+mesh = os.path.join(data, "cars", "M8", "model.obj")  # a bundled sample car: always there
 
 points = 20000
 subprocess.run([os.environ["AUVNET_PREPROCESS"], "--input", mesh, "--output", work,

@@ -14,7 +14,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const fs::path kFaces = fs::path(AUVNET_SHARED_DATA_DIR) / "faces-orl";
+// The bundled sample: the first photograph of each of the 40 ORL subjects (data/samples/faces-orl).
+const fs::path kFaces = fs::path(AUVNET_SAMPLE_DATA_DIR) / "faces-orl";
 
 align2d::FaceSetOptions few(double jitter) {
   align2d::FaceSetOptions o;
@@ -35,23 +36,22 @@ float sample(const torch::Tensor& image, const cv::Point2d& p) {
 }  // namespace
 
 TEST(Align2dFaces, ListsTheOrlFilesInNumericOrder) {
-  if (!fs::is_directory(kFaces)) GTEST_SKIP() << kFaces << " is absent";
   const std::vector<fs::path> files = align2d::face_files(kFaces);
-  ASSERT_EQ(files.size(), 400u);
+  ASSERT_EQ(files.size(), 40u);
   EXPECT_EQ(files[0].parent_path().filename(), "s1");
-  EXPECT_EQ(files[1].filename(), "2.pgm");
-  EXPECT_EQ(files[9].filename(), "10.pgm");
-  EXPECT_EQ(files[10].parent_path().filename(), "s2");
+  EXPECT_EQ(files[0].filename(), "1.pgm");
+  // Numeric, not lexical: s2 follows s1 (lexically s10 would), s10 comes tenth.
+  EXPECT_EQ(files[1].parent_path().filename(), "s2");
+  EXPECT_EQ(files[9].parent_path().filename(), "s10");
   EXPECT_THROW(align2d::face_files(kFaces / "no-such-folder"), auvnet::learn::LearnError);
 }
 
 TEST(Align2dFaces, EachImageShowsTheCanvasThroughItsOwnKeptWarp) {
-  if (!fs::is_directory(kFaces)) GTEST_SKIP() << kFaces << " is absent";
   const align2d::FaceSet flat = align2d::load_faces(kFaces, few(0)), warped = align2d::load_faces(kFaces, few(0.12));
   ASSERT_EQ(warped.images.sizes(), (std::vector<int64_t>{12, 1, 128, 128}));
   EXPECT_GE(warped.images.min().item<float>(), 0);
   EXPECT_LE(warped.images.max().item<float>(), 1);
-  EXPECT_EQ(warped.names[11], "s2/2");
+  EXPECT_EQ(warped.names[11], "s12/1");
   // Image i at H_i(c) shows what the unwarped canvas shows at c.
   double error = 0;
   int count = 0;
@@ -71,7 +71,6 @@ TEST(Align2dFaces, EachImageShowsTheCanvasThroughItsOwnKeptWarp) {
 }
 
 TEST(Align2dFaces, AMapThatUndoesTheKnownWarpsHasZeroErrorAndTheIdentityMapHasE0) {
-  if (!fs::is_directory(kFaces)) GTEST_SKIP() << kFaces << " is absent";
   const align2d::FaceSet faces = align2d::load_faces(kFaces, few(0.12));
   const auto w = faces.warped_canonical.accessor<float, 3>();
   torch::Tensor undone = torch::empty_like(faces.warped_canonical);
@@ -113,7 +112,6 @@ TEST(Align2dFigure, TheWindowPutsTheCanonicalPointsBackWhereTheyLieOnTheCanvas) 
 }
 
 TEST(Align2dFigure, DrawsFiveRowsOfOneCellPerShownImage) {
-  if (!fs::is_directory(kFaces)) GTEST_SKIP() << kFaces << " is absent";
   constexpr int kSide = 32;
   align2d::FaceSetOptions data = few(0.12);
   data.side = kSide;
