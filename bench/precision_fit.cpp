@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "auvnet/common/stopwatch.h"
+#include "auvnet/learn/cpu_allocator.h"
 #include "auvnet/learn/error.h"
 #include "auvnet/learn/io/preset_file.h"
 #include "auvnet/learn/io/training_set_file.h"
@@ -73,6 +74,7 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   try {
     torch::set_num_threads(threads);
+    learn::use_caching_cpu_allocator();  // as auv-fit does
     const learn::LearnPreset preset = learn::load_learn_preset(preset_name);
     std::vector<learn::TrainingShape> shapes = learn::load_training_set(dataset);
     learn::check_training_set(shapes, preset.model, dataset);

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "auvnet/common/stopwatch.h"
+#include "auvnet/learn/cpu_allocator.h"
 #include "auvnet/learn/trainer.h"
 #include "median.h"
 
@@ -86,6 +87,7 @@ int main(int argc, char** argv) {
   learn::TrainingOptions options;   // N = 16384, M = 2048
   options.precision = learn::parse_precision(precision);
   const learn::Schedule schedule{{{1, {1, 0.1, 10, 10, 1}, -1}}};
+  if (device == "cpu") learn::use_caching_cpu_allocator();  // as auv-fit does: the step measured is the fit's
   learn::Trainer trainer(model, options, schedule, {grid_sphere(256, 128, model.voxel_resolution)}, torch::Device(device));
   std::printf("device %s, %d threads, precision %s, N = %d points, M = %d anchors x %d neighbours\n", device.c_str(),
               torch::get_num_threads(), precision.c_str(), options.batch.points, options.batch.anchors, options.batch.neighbours_per_anchor);

@@ -18,6 +18,8 @@ PACKAGES=(
   libtorch-dev libopenblas0-openmp libdnnl-dev
   # tests: GoogleTest, and h5py to check that the reference PyTorch code can read our files
   libgtest-dev python3-h5py python3-numpy
+  # tests: Khronos's glTF validator (npm, below) checks every GLB the tools write
+  nodejs npm
 )
 
 SUDO=""
@@ -29,3 +31,5 @@ $SUDO apt-get install -y -qq --no-install-recommends "${PACKAGES[@]}"
 cd "$(dirname "$0")/.."
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j"$(nproc)"
+# The validator is a JavaScript package, pinned; the reliability tests find it in build/tools.
+npm install --prefix build/tools --no-audit --no-fund --no-save gltf-validator@2.0.0-dev.3.10

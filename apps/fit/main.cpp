@@ -8,6 +8,7 @@
 #include <memory>
 #include <thread>
 
+#include "auvnet/learn/cpu_allocator.h"
 #include "auvnet/learn/error.h"
 #include "auvnet/learn/io/fit.h"
 #include "progress_bar.h"
@@ -66,6 +67,8 @@ int main(int argc, char** argv) {
     }
     torch::set_num_threads(threads);  // Debian's LibTorch starts with one thread
     options.device = parse_device(device);
+    // The training steps reuse their large CPU buffers instead of faulting fresh pages in each time.
+    if (options.device.is_cpu()) learn::use_caching_cpu_allocator();
     std::signal(SIGINT, request_stop);
     std::signal(SIGTERM, request_stop);
 

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 
+#include "auvnet/learn/cpu_allocator.h"
 #include "auvnet/learn/error.h"
 #include "synthetic_shapes.h"
 
@@ -170,4 +171,16 @@ TEST(Trainer, StartsFromAnotherRunsModel) {
   EXPECT_FALSE(target.model()->generators[0]->parameters()[0].requires_grad());
   EXPECT_THROW(target.load_model(scratch("absent.pt")), learn::LearnError);
   std::filesystem::remove(file);
+}
+
+// A library constructor must not change the process for the program around it: the caching CPU
+// allocator is the program's choice (auv-fit makes it), not the trainer's.
+TEST(Trainer, LeavesTheCpuAllocatorToTheProgram) {
+  c10::Allocator* const before = c10::GetCPUAllocator();
+  learn::Trainer trainer(auvnet::test::tiny_model(16), fast_options(), {{{1, {1, 0, 0, 0, 0}, -1}}}, two_shapes(),
+                         torch::kCPU);
+  trainer.step(trainer.shapes()[0], trainer.schedule().stages[0].weights, 0);
+  EXPECT_EQ(c10::GetCPUAllocator(), before);
+  learn::use_caching_cpu_allocator();  // the opt-in does switch it
+  EXPECT_NE(c10::GetCPUAllocator(), before);
 }

@@ -4,7 +4,6 @@
 
 #include "auvnet/common/random.h"
 #include "auvnet/common/stopwatch.h"
-#include "auvnet/learn/cpu_allocator.h"
 #include "auvnet/learn/error.h"
 #include "autocast_guard.h"
 
@@ -45,7 +44,6 @@ Trainer::Trainer(const ModelOptions& model, const TrainingOptions& options, Sche
   schedule_.validate();
   if (shapes.empty()) throw LearnError("no shapes to train on");
   AutocastGuard::check(options.precision, device);
-  if (device.is_cpu()) use_caching_cpu_allocator();
   for (const TrainingShape& s : shapes) shapes_.push_back(s.to(device));
   torch::manual_seed(options.seed);
   model_ = AuvNet(model);

@@ -49,6 +49,9 @@ class Trainer {
  public:
   // The model's initial parameters come from options.seed; every later random choice (shape order,
   // batches) from options.seed and the position in training, so none of it needs saving.
+  // On the CPU, a program that trains should first call use_caching_cpu_allocator()
+  // (cpu_allocator.h): a step runs 12 to 18 % faster with it (docs/results.md). The trainer leaves
+  // that process-wide choice to the program (auv-fit, auv-transfer --fit and the benchmarks make it).
   Trainer(const ModelOptions& model, const TrainingOptions& options, Schedule schedule,
           std::vector<TrainingShape> shapes, torch::Device device);
 
