@@ -1,5 +1,6 @@
 #include "auvnet/learn/trainer.h"
 
+#include <c10/core/CPUAllocator.h>
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -63,16 +64,19 @@ TEST(Trainer, ResumingGivesTheSameParametersAsTrainingStraight) {
   const auto file = scratch("resume.pt");
   {
     learn::Trainer first(auvnet::test::tiny_model(16), fast_options(), schedule, two_shapes(), torch::kCPU);
-    int epochs = 0;
-    learn::TrainCallbacks stop_after_one;
-    stop_after_one.on_epoch = [&](const learn::EpochReport&) { ++epochs; };
-    stop_after_one.should_stop = [&] { return epochs == 1; };
-    ASSERT_FALSE(first.train(stop_after_one));
+    // Stopped in the middle of the second epoch (after its first of two steps), as Ctrl-C does:
+    // the resumed run must carry on with the epoch's half-summed losses and its next shape.
+    int steps = 0;
+    learn::TrainCallbacks stop_mid_epoch;
+    stop_mid_epoch.on_step = [&](int, int) { ++steps; };
+    stop_mid_epoch.should_stop = [&] { return steps == 3; };
+    ASSERT_FALSE(first.train(stop_mid_epoch));
     first.save(file, {{"note", "half way"}});
   }
   learn::Trainer resumed(auvnet::test::tiny_model(16), fast_options(), schedule, two_shapes(), torch::kCPU);
   EXPECT_EQ(resumed.load(file).at("note"), "half way");
   EXPECT_EQ(resumed.epoch(), 1);
+  EXPECT_EQ(resumed.step_in_epoch(), 1);
   ASSERT_TRUE(resumed.train({}));
   std::filesystem::remove(file);
 
