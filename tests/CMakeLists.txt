@@ -74,6 +74,13 @@ add_test(NAME installed_package_links_into_a_consumer
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer -DDATA_DIR=${AUVNET_SHARED_DATA_DIR}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
 
+# Every command of the README, in order, on the bundled samples at small settings (a few minutes):
+# the README cannot drift from the tools. Alone: ctest --test-dir build -L readme --output-on-failure
+add_test(NAME readme_commands_run
+  COMMAND ${PROJECT_SOURCE_DIR}/scripts/readme_check.sh --quick --build ${PROJECT_BINARY_DIR}
+          --work ${CMAKE_CURRENT_BINARY_DIR}/readme_check)
+set_tests_properties(readme_commands_run PROPERTIES LABELS readme TIMEOUT 1200)
+
 # The learner's files (presets, datasets, run folders): needs the geometry layer too.
 add_executable(learn_io_tests
   learn/align2d_faces_test.cpp
@@ -96,12 +103,15 @@ add_executable(texture_tests
   texture/chart_texture_test.cpp
   texture/export_test.cpp
   texture/fold_free_test.cpp
+  texture/new_shapes_test.cpp
   texture/seams_test.cpp
   geometry/test_meshes.cpp
 )
-target_include_directories(texture_tests PRIVATE geometry)
+# learn/: the tiny preset, and learn_io to train the tiny run the new-shape tests fit to.
+target_include_directories(texture_tests PRIVATE geometry learn)
 target_compile_definitions(texture_tests PRIVATE AUVNET_SHARED_DATA_DIR="${AUVNET_SHARED_DATA_DIR}")
-target_link_libraries(texture_tests PRIVATE auvnet::texture auvnet::geometry opencv_core GTest::gtest GTest::gtest_main)
+target_link_libraries(texture_tests PRIVATE auvnet::texture auvnet::learn_io auvnet::geometry opencv_core GTest::gtest
+  GTest::gtest_main)
 gtest_discover_tests(texture_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} DISCOVERY_TIMEOUT 60)
 
 # Evaluation: IoU, label transfer (images, nearest points, every one-shot method), UV distortion and

@@ -11,6 +11,8 @@
 
 #include "auvnet/geometry/atomic_file.h"
 #include "auvnet/geometry/export.h"
+#include "auvnet/geometry/frame.h"
+#include "auvnet/learn/cpu_allocator.h"
 #include "auvnet/texture/new_shapes.h"
 #include "auvnet/texture/render.h"
 #include "auvnet/texture/transfer.h"
@@ -22,11 +24,7 @@ namespace {
 
 // The first `count` shape folders of the export (by name), for --grid.
 std::vector<std::string> first_exported(const fs::path& exports, size_t count) {
-  std::vector<std::string> names;
-  for (const fs::directory_entry& entry : fs::directory_iterator(exports)) {
-    if (fs::exists(entry.path() / "model.obj")) names.push_back(entry.path().filename().string());
-  }
-  std::sort(names.begin(), names.end());
+  std::vector<std::string> names = texture::exported_shapes(exports);
   if (names.size() < count) {
     throw std::runtime_error(exports.string() + ": " + std::to_string(names.size()) + " exported shapes, --grid asks for " +
                              std::to_string(count));
@@ -71,6 +69,7 @@ int main(int argc, char** argv) {
                "column: texture), and OUT/transfer.png, a rendered sheet of them. With --fit, new meshes are "
                "first fitted to a run and exported (OUT/dataset, OUT/fit, EXPORTS/NAME) and are the geometries."};
   fs::path exports, out;
+  std::string up, front;
   std::vector<std::string> geometries, textures;
   size_t grid = 0;
   int cell = 320;
@@ -83,6 +82,8 @@ int main(int argc, char** argv) {
   app.add_option("--cell", cell, "Width in pixels of one rendered hybrid")->capture_default_str();
   app.add_option("--fit", fitting.meshes, "New meshes to fit to --run first")->check(CLI::ExistingFile)->delimiter(',');
   app.add_option("--run", fitting.run, "With --fit: the trained run (auv-fit --out; only read)");
+  app.add_option("--up", up, "With --fit: up axis of the new meshes, e.g. z (default: the run dataset's source axes)");
+  app.add_option("--front", front, "With --fit: front axis of the new meshes, e.g. y (default: the run dataset's)");
   app.add_option("--epochs", fitting.epochs, "With --fit: epochs of the run's last stage")->capture_default_str();
   app.add_option("--copies", fitting.copies, "With --fit: copies of each new mesh per epoch (0: as many as the run's "
                                              "shapes together)")->capture_default_str();
@@ -93,8 +94,18 @@ int main(int argc, char** argv) {
   spdlog::set_pattern("%^%l%$: %v");
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
   try {
+    // Every name and axis is checked here, not after the minutes of a fit.
+    if (!fitting.meshes.empty() && !geometries.empty()) {
+      throw std::runtime_error("--geometry: with --fit the geometries are the fitted meshes; leave it out");
+    }
+    texture::check_exported(exports, geometries, "--geometry");
+    texture::check_exported(exports, textures, "--texture");
+    if (up.empty() != front.empty()) throw std::runtime_error("give both --up and --front, or neither");
+    if (!up.empty() && fitting.meshes.empty()) throw std::runtime_error("--up/--front: only for the meshes of --fit");
+    if (!up.empty()) fitting.source = auvnet::geometry::make_frame(up, front);
     if (!fitting.meshes.empty()) {
       if (fitting.run.empty()) throw std::runtime_error("--fit needs the --run to fit to");
+      auvnet::learn::use_caching_cpu_allocator();  // as auv-fit: the fit's steps reuse their buffers
       fitting.out = out;
       fitting.exports = exports;
       const texture::NewShapesReport report =

@@ -6,6 +6,7 @@
 #include <opencv2/imgproc.hpp>
 #include <set>
 
+#include "auvnet/common/names.h"
 #include "auvnet/common/random.h"
 #include "auvnet/eval/diagnosis.h"
 #include "auvnet/eval/error.h"
@@ -26,13 +27,10 @@ fs::path labels_file(const EvalOptions& options, const geometry::ManifestEntry& 
                                     : options.labels_dir / (entry.name + ".json");
 }
 
-// Throws "WHAT 'NAME' is not a labelled shape of the dataset" for a name not in `labelled`.
+// Throws EvalError naming `what`, the first of `names` not in `labelled` and every one that is.
 void check_labelled(const std::vector<std::string>& names, const std::vector<std::string>& labelled, const std::string& what) {
-  for (const std::string& name : names) {
-    if (std::find(labelled.begin(), labelled.end(), name) == labelled.end()) {
-      throw EvalError(what + " '" + name + "' is not a labelled shape of the dataset");
-    }
-  }
+  const std::string problem = unknown_name_message(names, labelled, what, "the labelled shapes evaluated");
+  if (!problem.empty()) throw EvalError(problem);
 }
 
 // The exemplars' names: as given (checked), or drawn with the seed from the labelled shapes.
@@ -116,29 +114,30 @@ EvalReport evaluate_run(const EvalOptions& options, const EvalCallbacks& callbac
   };
   const texture::SurfaceMapper mapper(options.run, options.threads);
   const fs::path dataset = options.dataset.empty() ? mapper.dataset() : options.dataset;
-  if (!fs::exists(texture::chart_frames_file(options.run))) say("fitting the chart frames on " + mapper.dataset().string());
-  const texture::ChartFrames frames = texture::run_chart_frames(mapper, options.run);
-
+  // Every name given is checked before the chart frames are fitted and the shapes evaluated.
   std::vector<geometry::ManifestEntry> entries;
+  std::vector<std::string> labelled;  // of the whole dataset: the choices for --shapes
   for (const geometry::ManifestEntry& entry : geometry::read_manifest(dataset)) {
-    if (!options.shapes.empty() && std::find(options.shapes.begin(), options.shapes.end(), entry.name) == options.shapes.end()) continue;
+    const bool wanted =
+        options.shapes.empty() || std::find(options.shapes.begin(), options.shapes.end(), entry.name) != options.shapes.end();
     if (!fs::exists(labels_file(options, entry))) {
-      say(entry.name + ": no label file " + labels_file(options, entry).string() + "; left out");
+      if (wanted) say(entry.name + ": no label file " + labels_file(options, entry).string() + "; left out");
       continue;
     }
-    entries.push_back(entry);
+    labelled.push_back(entry.name);
+    if (wanted) entries.push_back(entry);
   }
-  for (const std::string& name : options.shapes) {
-    if (std::none_of(entries.begin(), entries.end(), [&](const auto& e) { return e.name == name; })) {
-      throw EvalError("shape '" + name + "' is not a labelled shape of " + dataset.string());
-    }
-  }
+  const std::string unknown =
+      unknown_name_message(options.shapes, labelled, "shape", "the labelled shapes of " + dataset.string());
+  if (!unknown.empty()) throw EvalError(unknown);
   if (entries.size() < 2) throw EvalError(dataset.string() + ": one-shot evaluation needs at least two labelled shapes");
   std::vector<std::string> names;
   for (const auto& entry : entries) names.push_back(entry.name);
   const std::set<std::string> exemplars = choose_exemplars(options, names);
   const std::vector<std::string> diagnosed = options.images.empty() ? std::vector<std::string>{}
                                                                     : choose_diagnosed(options, names, exemplars);
+  if (!fs::exists(texture::chart_frames_file(options.run))) say("fitting the chart frames on " + mapper.dataset().string());
+  const texture::ChartFrames frames = texture::run_chart_frames(mapper, options.run);
 
   std::vector<ShapeEval> shapes;
   EvalReport report;
@@ -148,7 +147,12 @@ EvalReport evaluate_run(const EvalOptions& options, const EvalCallbacks& callbac
                                     exemplars.count(entry.name) > 0,
                                     [&](const std::string& w) { say(entry.name + ": " + w); }));
     const ShapeEval& shape = shapes.back();
-    report.shapes.push_back({shape.name, shape.faces, shape.matched_faces, shape.quality});
+    ShapeSummary summary;
+    summary.name = shape.name;
+    summary.faces = shape.faces;
+    summary.matched_faces = shape.matched_faces;
+    summary.quality = shape.quality;
+    report.shapes.push_back(summary);
     if (callbacks.on_shape) callbacks.on_shape(entry.name, i + 1, entries.size());
   }
   report.part_names = shapes.front().part_names;

@@ -150,8 +150,15 @@ ShapeEval evaluate_shape(const texture::SurfaceMapper& mapper, const texture::Ch
       shape.learned_tex.row(i) = frames.to_texture(charts[row], maps.uv.row(row).transpose()).transpose();
     }
   }
-  shape.quality = {area.mean, area.p95, angle.mean, angle.p95, flips.flipped, flips.collapsed,
-                   overlap.total, overlap.per_chart, {}};
+  // By name: nine numbers of the same type in a brace list are one swap away from a wrong report.
+  shape.quality.area_mean = area.mean;
+  shape.quality.area_p95 = area.p95;
+  shape.quality.angle_mean = angle.mean;
+  shape.quality.angle_p95 = angle.p95;
+  shape.quality.flipped_share = flips.flipped;
+  shape.quality.collapsed_share = flips.collapsed;
+  shape.quality.overlap = overlap.total;
+  shape.quality.overlap_per_chart = overlap.per_chart;
   for (const texture::ChartTexture& chart : aligned.charts) {
     shape.quality.utilisation_per_chart.push_back(double(cv::countNonZero(chart.face >= 0)) / double(chart.face.total()));
   }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "auvnet/common/names.h"
 #include "auvnet/common/stopwatch.h"
 #include "auvnet/geometry/dataset.h"
 #include "auvnet/geometry/error.h"
@@ -19,24 +20,25 @@ std::vector<ExportedShapeReport> export_run(const ExportOptions& options, const 
   };
   const SurfaceMapper mapper(options.run, options.threads);
   const fs::path dataset = options.dataset.empty() ? mapper.dataset() : options.dataset;
-  if (!fs::exists(chart_frames_file(options.run))) say("fitting the chart frames on " + mapper.dataset().string());
-  const ChartFrames frames = run_chart_frames(mapper, options.run);
-
   std::vector<geometry::ManifestEntry> entries;
   try {
     entries = geometry::read_manifest(dataset);
   } catch (const geometry::GeometryError& e) {
     throw TextureError(e.what());
   }
-  if (!options.shapes.empty()) {
+  if (!options.shapes.empty()) {  // checked before the chart frames are fitted (that can take minutes)
+    std::vector<std::string> names;
+    for (const geometry::ManifestEntry& entry : entries) names.push_back(entry.name);
+    const std::string problem = unknown_name_message(options.shapes, names, "shape", "the shapes of " + dataset.string());
+    if (!problem.empty()) throw TextureError(problem);
     std::vector<geometry::ManifestEntry> chosen;
     for (const std::string& name : options.shapes) {
-      const auto it = std::find_if(entries.begin(), entries.end(), [&](const auto& e) { return e.name == name; });
-      if (it == entries.end()) throw TextureError(dataset.string() + ": has no shape named '" + name + "'");
-      chosen.push_back(*it);
+      chosen.push_back(*std::find_if(entries.begin(), entries.end(), [&](const auto& e) { return e.name == name; }));
     }
     entries = chosen;
   }
+  if (!fs::exists(chart_frames_file(options.run))) say("fitting the chart frames on " + mapper.dataset().string());
+  const ChartFrames frames = run_chart_frames(mapper, options.run);
 
   std::vector<ExportedShapeReport> reports;
   for (size_t i = 0; i < entries.size(); ++i) {

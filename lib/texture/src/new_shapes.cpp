@@ -60,7 +60,9 @@ NewShapesReport fit_new_shapes(const NewShapesOptions& o, const std::function<vo
       sources.push_back({mesh.stem().string(), mesh});
       report.names.push_back(mesh.stem().string());
     }
-    const auto results = geometry::preprocess_batch(sources, dataset, dataset_settings(base.dataset()), 1, {});
+    geometry::PreprocessSettings settings = dataset_settings(base.dataset());
+    if (o.source) settings.source = *o.source;  // the new meshes may come in other axes than the run's
+    const auto results = geometry::preprocess_batch(sources, dataset, settings, 1, {});
     report.textured = false;
     for (const geometry::ShapeResult& r : results) {
       if (r.outcome == geometry::Outcome::failed) throw TextureError(r.source.mesh.string() + ": " + r.error);

@@ -1,7 +1,9 @@
 #include "auvnet/texture/transfer.h"
 
+#include <algorithm>
 #include <map>
 
+#include "auvnet/common/names.h"
 #include "auvnet/geometry/error.h"
 #include "auvnet/geometry/import.h"
 #include "auvnet/texture/error.h"
@@ -81,8 +83,27 @@ void append_mesh(geometry::Mesh& whole, const geometry::Mesh& part, const Eigen:
   stack(whole.FM, part.FM.size() == part.F.rows() ? part.FM : Eigen::VectorXi::Zero(part.F.rows()));
 }
 
+std::vector<std::string> exported_shapes(const fs::path& exports) {
+  if (!fs::is_directory(exports)) throw TextureError(exports.string() + ": no such folder of exported shapes");
+  std::vector<std::string> names;
+  for (const fs::directory_entry& entry : fs::directory_iterator(exports)) {
+    if (fs::exists(entry.path() / "model.obj")) names.push_back(entry.path().filename().string());
+  }
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+void check_exported(const fs::path& exports, const std::vector<std::string>& names, const std::string& what) {
+  if (names.empty()) return;  // nothing to look for, the folder may not exist yet
+  const std::string problem =
+      unknown_name_message(names, exported_shapes(exports), what + " shape", "the shapes exported into " + exports.string());
+  if (!problem.empty()) throw TextureError(problem);
+}
+
 geometry::Mesh transfer_grid(const fs::path& exports, const std::vector<std::string>& geometries,
                              const std::vector<std::string>& textures) {
+  check_exported(exports, geometries, "geometry");
+  check_exported(exports, textures, "texture");
   std::vector<geometry::Mesh> shapes;
   double extent = 0.0;
   for (const std::string& name : geometries) {

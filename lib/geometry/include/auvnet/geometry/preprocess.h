@@ -41,7 +41,9 @@ struct StageTimes {
     return *this;
   }
   StageTimes operator/(double d) const {
-    return {load / d, simplify / d, sample / d, voxelise / d, neighbours / d, prior / d, write / d};
+    StageTimes t = *this;  // field by field, not by position
+    t.load /= d, t.simplify /= d, t.sample /= d, t.voxelise /= d, t.neighbours /= d, t.prior /= d, t.write /= d;
+    return t;
   }
 };
 

@@ -6,9 +6,11 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "auvnet/geometry/frame.h"
 #include "auvnet/texture/chart_texture.h"
 
 namespace auvnet::texture {
@@ -18,6 +20,7 @@ struct NewShapesOptions {
   std::filesystem::path run;                  // the trained run (only read)
   std::filesystem::path out;                  // OUT/dataset (preprocessed), OUT/fit (the fit's run)
   std::filesystem::path exports;              // NAME/ export folders go here; empty: OUT/export
+  std::optional<geometry::Frame> source;      // the meshes' axes; none: those of the run's dataset
   int epochs = 10;                            // of the run's last stage
   int copies = 0;                             // see learn_io's NewShapesFitOptions
   TextureOptions texture;

@@ -1,0 +1,114 @@
+#!/usr/bin/env bash
+# Runs every shell command of README.md, in the order the README gives them, and fails as soon as
+# one fails, so that the README cannot drift from what the tools do. It runs after the README's
+# two set-up commands (scripts/setup.sh, ctest), which it skips, in a scratch folder where
+# build/ and data/ point into this checkout, so the commands' out/ stays out of the way.
+#
+# usage: scripts/readme_check.sh [--quick] [--build DIR] [--work DIR]
+#   --quick      small settings (a few minutes on 2 cores instead of about an hour): the flags in
+#                QUICK below are set to smaller values, or added, in the commands of their tool
+#   --build DIR  the build tree whose tools are run (default: ./build)
+#   --work DIR   scratch folder, emptied first (default: a new temporary one, removed at the end)
+# Also: README_CHECK_QUICK=1 is the same as --quick. CI runs it as the ctest test
+# readme_commands_run (label readme): ctest --test-dir build -L readme --output-on-failure
+set -euo pipefail
+
+root=$(cd "$(dirname "$0")/.." && pwd)
+build=$root/build
+work=
+quick=${README_CHECK_QUICK:-0}
+while (($#)); do
+  case $1 in
+    --quick) quick=1 ;;
+    --build) build=$(cd "$2" && pwd); shift ;;
+    --work) work=$2; shift ;;
+    *) echo "readme_check: unknown argument '$1' (see the usage at the top of $0)" >&2; exit 2 ;;
+  esac
+  shift
+done
+
+# Quick settings: "TOOL FLAG VALUE". The README's own value is replaced, or the flag added.
+QUICK=(
+  "auv-fit --epochs-scale 0.01"
+  "auv-export --size 256"
+  "auv-transfer --epochs 1"
+  "auv-transfer --size 256"
+  "auv-transfer --cell 160"
+  "auv-eval --points 4000"
+  "auv-align2d --minutes 0.5"
+  "auv-align2d --epochs 3"
+  "auv-align2d --band-epochs 1"
+  "auv-align2d --prior-epochs 1"
+)
+
+# The README's ```sh blocks, one command per line (backslash continuations joined), without the
+# set-up commands.
+mapfile -t commands < <(awk '
+  /^```sh[[:space:]]*$/ { inside = 1; next }
+  /^```/ { inside = 0; next }
+  inside {
+    line = $0
+    if (sub(/\\[[:space:]]*$/, "", line)) { pending = pending line; next }
+    line = pending line; pending = ""
+    if (line ~ /^[[:space:]]*$/ || line ~ /^[[:space:]]*(scripts\/setup\.sh|ctest)[[:space:]]/) next
+    print line
+  }' "$root/README.md")
+if ((${#commands[@]} == 0)); then
+  echo "readme_check: no commands found in $root/README.md" >&2
+  exit 1
+fi
+
+# FLAG set to VALUE in command $1 (replaced where given, else added before a trailing comment).
+set_flag() {
+  local command=$1 flag=$2 value=$3
+  if [[ $command =~ (^|[[:space:]])$flag[[:space:]]+[^[:space:]]+ ]]; then
+    local given=${BASH_REMATCH[0]}
+    printf '%s' "${command/"$given"/${given%%$flag*}$flag $value}"
+  elif [[ $command == *" #"* ]]; then
+    printf '%s' "${command%% #*} $flag $value #${command#* #}"
+  else
+    printf '%s' "$command $flag $value"
+  fi
+}
+
+if [[ -z $work ]]; then
+  work=$(mktemp -d)
+  trap 'rm -rf "$work"' EXIT
+fi
+rm -rf "$work"
+mkdir -p "$work"
+ln -s "$build" "$work/build"
+ln -s "$root/data" "$work/data"
+
+used=()
+n=0
+for command in "${commands[@]}"; do
+  n=$((n + 1))
+  if ((quick)); then
+    for rule in "${QUICK[@]}"; do
+      read -r tool flag value <<<"$rule"
+      if [[ $command == *"/$tool "* ]]; then
+        command=$(set_flag "$command" "$flag" "$value")
+        used+=("$rule")
+      fi
+    done
+  fi
+  echo "== readme command $n/${#commands[@]}: $command"
+  start=$SECONDS
+  if ! (cd "$work" && bash -euo pipefail -c "$command"); then
+    echo "readme_check: README command $n failed (exit status above): $command" >&2
+    exit 1
+  fi
+  echo "== command $n done in $((SECONDS - start)) s"
+done
+
+# A quick setting whose tool the README no longer runs means this table has drifted from it.
+if ((quick)); then
+  for rule in "${QUICK[@]}"; do
+    if [[ " ${used[*]} " != *" $rule "* ]]; then
+      echo "readme_check: the quick setting '$rule' matched no README command; update QUICK in $0" >&2
+      exit 1
+    fi
+  done
+fi
+echo "readme_check: all ${#commands[@]} README commands ran"
