@@ -18,6 +18,19 @@ option(AUVNET_BUILD_APPS "Build the command-line tools" ON)
 # for the tests): for machines with a CUDA LibTorch and none of the Debian packages.
 option(AUVNET_LEARN_ONLY "Build only lib/learn (LibTorch alone)" OFF)
 
+# Build time (issue 23, docs/results.md): most of a translation unit's compile time is the LibTorch
+# (and OpenCV, Eigen, GoogleTest) headers, so sources are compiled in unity batches of 8 files
+# each: the headers are parsed and their templates instantiated once per batch, not once per file.
+# -DCMAKE_UNITY_BUILD=OFF builds file by file.
+if(NOT DEFINED CMAKE_UNITY_BUILD)
+  set(CMAKE_UNITY_BUILD ON)
+endif()
+if(CMAKE_UNITY_BUILD AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  # A .cpp included into a batch is no longer the main file, so GCC would warn about its
+  # anonymous-namespace types held by named ones; the batch is still one translation unit.
+  add_compile_options(-Wno-subobject-linkage)
+endif()
+
 # Installed libraries find their siblings; installed apps find the libraries.
 set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 

@@ -14,8 +14,7 @@ namespace {
 
 using test::cloud_of;
 using test::Sample;
-
-Eigen::RowVector3f v3(float x, float y, float z) { return Eigen::RowVector3f(x, y, z); }
+using test::v3;
 
 // A box car 1 long, 0.26 tall, 0.4 wide, centred (its extreme points fix the box).
 std::vector<Sample> box_car() {

@@ -19,8 +19,7 @@ namespace {
 
 using test::cloud_of;
 using test::Sample;
-
-Eigen::RowVector3f v3(float x, float y, float z) { return Eigen::RowVector3f(x, y, z); }
+using test::v3;
 
 // Grid samples (spacing at most `step`, edges included) on the six faces of the box [lo, hi],
 // each with its outward normal.

@@ -18,6 +18,7 @@ namespace {
 
 using test::cloud_of;
 using test::Sample;
+using test::v3;
 
 PriorTargets compute(const std::string& prior, const std::vector<Sample>& samples) {
   return find_prior(prior).compute(cloud_of(samples), "test-shape");
@@ -44,8 +45,6 @@ void expect_uv_axes(const PriorTargets& targets, const std::vector<Sample>& samp
     EXPECT_EQ(targets.uv(row, 1), samples[i].p[v_axis]) << "point " << i;
   }
 }
-
-Eigen::RowVector3f v3(float x, float y, float z) { return Eigen::RowVector3f(x, y, z); }
 
 // The next float after `value` towards `direction`.
 float next(float value, float direction) { return std::nextafter(value, direction); }

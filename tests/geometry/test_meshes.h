@@ -25,6 +25,9 @@ geometry::Mesh box(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi);
 // texture with UV = (x, y) (material 1); the other faces are untextured grey (material 0).
 geometry::Mesh cube_with_textured_top(int texels_per_cell);
 
+// A point or normal written inline, for hand-made point sets.
+inline Eigen::RowVector3f v3(float x, float y, float z) { return Eigen::RowVector3f(x, y, z); }
+
 // A point with its normal, for hand-made point sets.
 struct Sample {
   Eigen::RowVector3f p;
