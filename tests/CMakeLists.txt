@@ -129,3 +129,6 @@ target_include_directories(eval_tests PRIVATE geometry)
 target_compile_definitions(eval_tests PRIVATE AUVNET_SHARED_DATA_DIR="${AUVNET_SHARED_DATA_DIR}")
 target_link_libraries(eval_tests PRIVATE auvnet::eval auvnet::geometry opencv_core GTest::gtest GTest::gtest_main)
 gtest_discover_tests(eval_tests DISCOVERY_TIMEOUT 60)
+
+# Reliability (issue 21): bad inputs, damaged and interrupted runs, valid output files.
+add_subdirectory(reliability)

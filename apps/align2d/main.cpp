@@ -11,6 +11,7 @@
 
 #include "auvnet/learn/io/align2d_experiment.h"
 #include "progress_bar.h"
+#include "cli_errors.h"
 
 namespace align2d = auvnet::learn::align2d;
 
@@ -57,9 +58,8 @@ int main(int argc, char** argv) {
   o.data.seed = seed;
   o.train.seed = seed;
 
-  spdlog::set_pattern("%^%l%$: %v");
-  std::setvbuf(stdout, nullptr, _IOLBF, 0);  // progress lines appear at once in logs too
-  try {
+  auvnet::apps::messages_to_stderr();
+  return auvnet::apps::run_reporting_errors([&] {
     torch::set_num_threads(threads);  // Debian's LibTorch starts with one thread
     std::unique_ptr<auvnet::apps::ProgressBar> bar;
     align2d::ExperimentCallbacks callbacks;
@@ -86,8 +86,5 @@ int main(int argc, char** argv) {
                 r.epochs);
     std::printf("wrote %s and %s\n", r.figure.c_str(), r.summary.c_str());
     return 0;
-  } catch (const std::exception& e) {
-    spdlog::error("{}", e.what());
-    return 2;
-  }
+  });
 }

@@ -16,13 +16,14 @@ class ProgressBar {
   explicit ProgressBar(size_t total, size_t done = 0)
       : total_(total), done_(done), first_(done), interactive_(::isatty(STDERR_FILENO) != 0) {}
 
-  // Prints a line above the bar (the bar is redrawn below it).
-  void print(const std::string& line) {
+  // Prints a line above the bar (the bar is redrawn below it); warnings and errors go to stderr.
+  void print(const std::string& line, FILE* stream = stdout) {
     clear();
-    std::fprintf(stdout, "%s\n", line.c_str());
-    std::fflush(stdout);
+    std::fprintf(stream, "%s\n", line.c_str());
+    std::fflush(stream);
     draw();
   }
+  void print_problem(const std::string& line) { print(line, stderr); }
 
   void advance(const std::string& label) {
     ++done_;

@@ -9,6 +9,7 @@
 #include "auvnet/eval/eval_run.h"
 #include "auvnet/geometry/atomic_file.h"
 #include "progress_bar.h"
+#include "cli_errors.h"
 
 namespace eval = auvnet::eval;
 
@@ -48,9 +49,8 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   options.shape.fold_free = !raw_uv;
 
-  spdlog::set_pattern("%^%l%$: %v");
-  std::setvbuf(stdout, nullptr, _IOLBF, 0);
-  try {
+  auvnet::apps::messages_to_stderr();
+  return auvnet::apps::run_reporting_errors([&] {
     std::unique_ptr<auvnet::apps::ProgressBar> bar;
     eval::EvalCallbacks callbacks;
     callbacks.message = [&](const std::string& text) {
@@ -73,8 +73,5 @@ int main(int argc, char** argv) {
     if (!json_out.empty()) eval::write_report_json(json_out, report);
     if (!markdown_out.empty()) auvnet::geometry::write_text_atomically(markdown_out, markdown);
     return 0;
-  } catch (const std::exception& e) {
-    spdlog::error("{}", e.what());
-    return 2;
-  }
+  });
 }

@@ -5,6 +5,7 @@
 #include <atomic>
 #include <csignal>
 #include <cstdio>
+#include <limits>
 #include <memory>
 #include <thread>
 
@@ -12,6 +13,7 @@
 #include "auvnet/learn/error.h"
 #include "auvnet/learn/io/fit.h"
 #include "progress_bar.h"
+#include "cli_errors.h"
 
 namespace learn = auvnet::learn;
 
@@ -46,6 +48,7 @@ std::string epoch_line(const learn::EpochReport& r, int epochs) {
 int main(int argc, char** argv) {
   CLI::App app{"Trains AUV-Net (aligned UV maps) on a dataset made by auv-preprocess, with a preset's "
                "multi-stage schedule. Writes checkpoints, a loss log and preview images into the run folder."};
+  const CLI::Range positive(1, std::numeric_limits<int>::max());  // counts that 0 or less would make wrong
   learn::FitOptions options;
   std::string device = "cpu";
   int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
@@ -53,15 +56,14 @@ int main(int argc, char** argv) {
   app.add_option("--preset", options.preset, "Preset name (data/configs/NAME.toml) or .toml path");
   app.add_option("--out", options.run, "Run folder")->required();
   app.add_option("--epochs-scale", options.epochs_scale, "Multiply every stage's epochs by this")->capture_default_str();
-  app.add_option("--threads", threads, "CPU threads for LibTorch")->capture_default_str();
+  app.add_option("--threads", threads, "CPU threads for LibTorch")->capture_default_str()->check(positive);
   app.add_option("--device", device, "cpu, cuda or cuda:N")->capture_default_str();
   app.add_option("--seed", options.seed, "Seed of the initial weights and of every random choice")->capture_default_str();
   app.add_flag("--resume", options.resume, "Continue the run in --out where it stopped");
   CLI11_PARSE(app, argc, argv);
 
-  spdlog::set_pattern("%^%l%$: %v");
-  std::setvbuf(stdout, nullptr, _IOLBF, 0);  // progress lines appear at once in logs too
-  try {
+  auvnet::apps::messages_to_stderr();
+  return auvnet::apps::run_reporting_errors([&] {
     if (!options.resume && (options.dataset.empty() || options.preset.empty())) {
       throw learn::LearnError("a new run needs --dataset and --preset (or --resume an existing one)");
     }
@@ -95,8 +97,5 @@ int main(int argc, char** argv) {
     }
     std::printf("done: %s\n", options.run.c_str());
     return 0;
-  } catch (const std::exception& e) {
-    spdlog::error("{}", e.what());
-    return 2;
-  }
+  });
 }

@@ -3,6 +3,7 @@
 #include <spdlog/spdlog.h>
 
 #include <cstdio>
+#include <limits>
 #include <thread>
 
 #include "auvnet/common/stopwatch.h"
@@ -10,6 +11,7 @@
 #include "auvnet/geometry/error.h"
 #include "auvnet/geometry/preprocess_batch.h"
 #include "progress_bar.h"
+#include "cli_errors.h"
 
 namespace geo = auvnet::geometry;
 
@@ -57,10 +59,10 @@ int run(const Arguments& args) {
   auvnet::apps::ProgressBar bar(shapes.size());
   const auvnet::Stopwatch clock;
   const auto results = geo::preprocess_batch(shapes, args.output, settings, args.jobs, [&](const geo::ShapeResult& r) {
-    for (const std::string& warning : r.warnings) bar.print("warning: " + warning);
+    for (const std::string& warning : r.warnings) bar.print_problem("warning: " + warning);
     if (r.outcome == geo::Outcome::processed) bar.print(stage_line(r.source.name, r.times));
     if (r.outcome == geo::Outcome::skipped) bar.print(r.source.name + ": already done, skipped");
-    if (r.outcome == geo::Outcome::failed) bar.print("error: " + r.error);
+    if (r.outcome == geo::Outcome::failed) bar.print_problem("error: " + r.error);
     bar.advance(r.source.name);
   });
   bar.finish();
@@ -78,7 +80,7 @@ int run(const Arguments& args) {
   std::printf("%zu shapes: %d processed, %d skipped, %d failed in %.1f s\n", results.size(), processed, skipped,
               failed, wall);
   for (const auto& r : results) {
-    if (r.outcome == geo::Outcome::failed) std::printf("  failed: %s\n", r.error.c_str());
+    if (r.outcome == geo::Outcome::failed) std::fprintf(stderr, "  failed: %s\n", r.error.c_str());
   }
   return failed > 0 ? 1 : 0;
 }
@@ -88,6 +90,7 @@ int run(const Arguments& args) {
 int main(int argc, char** argv) {
   CLI::App app{"Turns a folder or list of textured meshes into an AUV-Net dataset: per shape, colored "
                "surface points with normals, a colored voxel grid, neighbour lists and prior targets."};
+  const CLI::Range positive(1, std::numeric_limits<int>::max());  // counts that 0 or less would make wrong
   Arguments args;
   app.add_option("--input", args.input, "Folder of meshes, .txt list of meshes or folders, or one mesh file")->required();
   app.add_option("--output", args.output, "Dataset folder (created; complete shapes in it are kept)")->required();
@@ -96,23 +99,19 @@ int main(int argc, char** argv) {
   app.add_option("--front", args.front, "Front axis of the input files, e.g. y (default: the preset's, else +x)");
   app.add_option("--prior", args.prior, "Prior to store, overriding the preset's ('none' for none)");
   app.add_option("--texture", args.texture, "Texture for meshes whose materials name none (e.g. an OBJ without mtllib)");
-  app.add_option("--points", args.settings.points, "Surface points per shape")->capture_default_str();
-  app.add_option("--voxels", args.settings.voxel_resolution, "Voxel grid resolution")->capture_default_str();
+  app.add_option("--points", args.settings.points, "Surface points per shape")->capture_default_str()->check(positive);
+  app.add_option("--voxels", args.settings.voxel_resolution, "Voxel grid resolution")->capture_default_str()->check(positive);
   app.add_option("--radius", args.settings.neighbour_radius, "Neighbour radius (smoothness sigma)")->capture_default_str();
-  app.add_option("--neighbours", args.settings.neighbours_per_point, "Neighbours stored per point")->capture_default_str();
+  app.add_option("--neighbours", args.settings.neighbours_per_point, "Neighbours stored per point")->capture_default_str()->check(positive);
   app.add_option("--simplify", args.settings.simplify_faces,
-                 "Wrap, simplify to this many faces and bake the lost detail into the texture (0: off)")->capture_default_str();
+                 "Wrap, simplify to this many faces and bake the lost detail into the texture (0: off)")->capture_default_str()->check(CLI::NonNegativeNumber);
   app.add_option("--seed", args.settings.seed, "Seed of every random choice")->capture_default_str();
-  app.add_option("--jobs", args.jobs, "Shapes processed in parallel")->capture_default_str();
+  app.add_option("--jobs", args.jobs, "Shapes processed in parallel")->capture_default_str()->check(positive);
   app.add_option("--shard", args.shard, "Process shard i of n (i/n) of the sorted collection")->capture_default_str();
   CLI11_PARSE(app, argc, argv);
 
-  spdlog::set_pattern("%^%l%$: %v");
-  std::setvbuf(stdout, nullptr, _IOLBF, 0);  // progress lines appear at once in logs too
-  try {
+  auvnet::apps::messages_to_stderr();
+  return auvnet::apps::run_reporting_errors([&] {
     return run(args);
-  } catch (const std::exception& e) {
-    spdlog::error("{}", e.what());
-    return 2;
-  }
+  });
 }

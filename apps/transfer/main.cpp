@@ -16,6 +16,7 @@
 #include "auvnet/texture/new_shapes.h"
 #include "auvnet/texture/render.h"
 #include "auvnet/texture/transfer.h"
+#include "cli_errors.h"
 
 namespace fs = std::filesystem;
 namespace texture = auvnet::texture;
@@ -52,11 +53,12 @@ cv::Mat render_sheet(const fs::path& exports, const std::vector<std::string>& ge
 void write_transfer(const fs::path& exports, const std::vector<std::string>& geometries,
                     const std::vector<std::string>& textures, const fs::path& out, int cell) {
   fs::create_directories(out);
+  // Everything made before anything is written: a failure leaves no mix of new and old outputs.
   const auvnet::geometry::Mesh hybrids = texture::transfer_grid(exports, geometries, textures);
-  auvnet::geometry::write_obj(out / "transfer.obj", hybrids);
-  auvnet::geometry::write_glb(out / "transfer.glb", hybrids);
   std::vector<unsigned char> png;
   cv::imencode(".png", render_sheet(exports, geometries, textures, cell), png);
+  auvnet::geometry::write_obj(out / "transfer.obj", hybrids);
+  auvnet::geometry::write_glb(out / "transfer.glb", hybrids);
   auvnet::geometry::write_text_atomically(out / "transfer.png", std::string(png.begin(), png.end()));
   spdlog::info("{} x {} hybrids: {}", geometries.size(), textures.size(), (out / "transfer.{obj,glb,png}").string());
 }
@@ -79,7 +81,7 @@ int main(int argc, char** argv) {
   app.add_option("--texture", textures, "Shapes whose textures are used (names)")->delimiter(',');
   app.add_option("--grid", grid, "Instead: the first N exported shapes, each with every one's texture");
   app.add_option("--out", out, "Output folder")->required();
-  app.add_option("--cell", cell, "Width in pixels of one rendered hybrid")->capture_default_str();
+  app.add_option("--cell", cell, "Width in pixels of one rendered hybrid")->capture_default_str()->check(CLI::Range(8, 4096));
   app.add_option("--fit", fitting.meshes, "New meshes to fit to --run first")->check(CLI::ExistingFile)->delimiter(',');
   app.add_option("--run", fitting.run, "With --fit: the trained run (auv-fit --out; only read)");
   app.add_option("--up", up, "With --fit: up axis of the new meshes, e.g. z (default: the run dataset's source axes)");
@@ -91,9 +93,8 @@ int main(int argc, char** argv) {
   app.add_option("--threads", fitting.threads, "With --fit: CPU threads for LibTorch (0: all)");
   app.add_option("--seed", fitting.seed, "With --fit: seed of the fit")->capture_default_str();
   CLI11_PARSE(app, argc, argv);
-  spdlog::set_pattern("%^%l%$: %v");
-  std::setvbuf(stdout, nullptr, _IOLBF, 0);
-  try {
+  auvnet::apps::messages_to_stderr();
+  return auvnet::apps::run_reporting_errors([&] {
     // Every name and axis is checked here, not after the minutes of a fit.
     if (!fitting.meshes.empty() && !geometries.empty()) {
       throw std::runtime_error("--geometry: with --fit the geometries are the fitted meshes; leave it out");
@@ -120,8 +121,5 @@ int main(int argc, char** argv) {
     if (geometries.empty() || textures.empty()) throw std::runtime_error("name --geometry and --texture, or --grid N");
     write_transfer(exports, geometries, textures, out, cell);
     return 0;
-  } catch (const std::exception& e) {
-    spdlog::error("{}", e.what());
-    return 2;
-  }
+  });
 }

@@ -22,6 +22,8 @@ add_library(auvnet_geometry SHARED
   src/frame.cpp
   src/hdf5_file.cpp
   src/import.cpp
+  src/obj_checks.cpp
+  src/ply_checks.cpp
   src/mesh.cpp
   src/neighbours.cpp
   src/preprocess.cpp

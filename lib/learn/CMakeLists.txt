@@ -16,6 +16,7 @@ add_library(auvnet_learn SHARED
   src/precision.cpp
   src/schedule.cpp
   src/trainer.cpp
+  src/zip_checksums.cpp
   src/training_shape.cpp
   src/uv_mapper.cpp
   # The 2D texture alignment module of Sec. 3.1 (auv-align2d).
@@ -61,6 +62,7 @@ if(NOT AUVNET_LEARN_ONLY)
     io/src/align2d_figure.cpp
     io/src/align2d_warp.cpp
     io/src/fit.cpp
+    io/src/run_lock.cpp
     io/src/fit_new_shapes.cpp
     io/src/preset_file.cpp
     io/src/preview.cpp

@@ -112,17 +112,25 @@ TEST(PreprocessBatch, BadFilesFailAloneAndGoodOnesAreKept) {
 
 TEST(PreprocessBatch, SameSeedGivesByteIdenticalDatasets) {
   ScratchDir dir;
+  // Three shapes, so that the run with 2 jobs really has two threads at work (one shape per job
+  // at most: with a single shape both runs would be one thread).
   auvnet::test::write_plain_obj(dir / "in/box.obj", auvnet::test::box({0, 0, 0}, {2, 1, 1}));
+  auvnet::test::write_plain_obj(dir / "in/long.obj", auvnet::test::box({0, 0, 0}, {3, 1, 1}));
+  auvnet::test::write_plain_obj(dir / "in/tall.obj", auvnet::test::box({0, 0, 0}, {1, 1, 2}));
   const auto shapes = geo::find_shapes(dir / "in");
+  ASSERT_EQ(shapes.size(), 3u);
   auto settings = small_settings();
   settings.seed = 5;
   geo::preprocess_batch(shapes, dir / "a", settings, 1, {});
   geo::preprocess_batch(shapes, dir / "b", settings, 2, {});
   settings.seed = 6;
   geo::preprocess_batch(shapes, dir / "c", settings, 1, {});
-  const std::string a = auvnet::test::read_file(geo::shape_file(dir / "a", "box"));
-  EXPECT_EQ(a, auvnet::test::read_file(geo::shape_file(dir / "b", "box")));
-  EXPECT_NE(a, auvnet::test::read_file(geo::shape_file(dir / "c", "box")));
+  for (const char* name : {"box", "long", "tall"}) {
+    const std::string a = auvnet::test::read_file(geo::shape_file(dir / "a", name));
+    EXPECT_EQ(a, auvnet::test::read_file(geo::shape_file(dir / "b", name))) << name;
+    EXPECT_NE(a, auvnet::test::read_file(geo::shape_file(dir / "c", name))) << name;
+  }
+  EXPECT_EQ(auvnet::test::read_file(dir / "a/manifest.json"), auvnet::test::read_file(dir / "b/manifest.json"));
 }
 
 TEST(PreprocessBatch, RealCarsInTheShapenetCarFrame) {

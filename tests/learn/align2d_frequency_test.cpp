@@ -6,6 +6,7 @@
 
 #include "auvnet/learn/align2d/align_net.h"
 #include "auvnet/learn/align2d/align_trainer.h"
+#include "auvnet/learn/error.h"
 
 namespace align2d = auvnet::learn::align2d;
 
@@ -65,5 +66,10 @@ TEST(Align2dFrequencies, TheGeneratorReadsTheBands) {
   net->set_band_progress(0);
   EXPECT_FALSE(torch::allclose(net->basis(uv), open));
   o.octaves = 17;
-  EXPECT_ANY_THROW(align2d::AlignNet{o});
+  try {
+    align2d::AlignNet{o};
+    ADD_FAILURE() << "17 octaves accepted";
+  } catch (const auvnet::learn::LearnError& e) {
+    EXPECT_NE(std::string(e.what()).find("frequency bands 0 to 16"), std::string::npos) << e.what();
+  }
 }

@@ -131,7 +131,12 @@ TEST(FastPath, Bf16StepIsCloseToFp32Step) {
   std::vector<torch::Tensor> a, b;
   for (const torch::Tensor& p : fp32.model()->parameters()) a.push_back(p.grad().flatten());
   for (const torch::Tensor& p : bf16.model()->parameters()) b.push_back(p.grad().flatten());
-  EXPECT_LT(relative_error(torch::cat(b), torch::cat(a)), 0.05);
+  const double gradient_error = relative_error(torch::cat(b), torch::cat(a));
+  EXPECT_LT(gradient_error, 0.05);
+  // ... and not equal: a bf16 setting that left the products in fp32 would pass the bounds above.
+  // bf16 keeps 8 bits of mantissa, so its products differ from fp32's in the third digit.
+  EXPECT_GT(gradient_error, 1e-4);
+  EXPECT_NE(reduced, exact);
   for (const torch::Tensor& p : bf16.model()->parameters()) EXPECT_EQ(p.scalar_type(), torch::kFloat);
 }
 

@@ -1,4 +1,5 @@
 #include "auvnet/texture/atlas_grid.h"
+#include "auvnet/texture/error.h"
 
 #include <gtest/gtest.h>
 
@@ -38,7 +39,12 @@ TEST(AtlasGrid, AUvRowSharedByTwoChartsIsAnError) {
   Eigen::MatrixXd UV = Eigen::MatrixXd::Zero(3, 2);
   Eigen::MatrixXi FUV(2, 3);
   FUV << 0, 1, 2, 0, 1, 2;
-  EXPECT_ANY_THROW(atlas_uvs(UV, FUV, (Eigen::VectorXi(2) << 0, 1).finished(), atlas_grid(2)));
+  try {
+    atlas_uvs(UV, FUV, (Eigen::VectorXi(2) << 0, 1).finished(), atlas_grid(2));
+    ADD_FAILURE() << "no error";
+  } catch (const TextureError& e) {
+    EXPECT_NE(std::string(e.what()).find("shared by two charts"), std::string::npos) << e.what();
+  }
 }
 
 TEST(AtlasGrid, ComposesTheImagesInTheirCells) {

@@ -1,6 +1,9 @@
 #include "auvnet/geometry/atomic_file.h"
 
+#include <signal.h>
 #include <unistd.h>
+
+#include <cerrno>
 
 #include <atomic>
 #include <fstream>
@@ -11,26 +14,48 @@ namespace fs = std::filesystem;
 
 namespace auvnet::geometry {
 
-void write_atomically(const fs::path& target, const std::function<void(const fs::path&)>& write) {
+namespace {
+
+// Hidden, and unique per process and call, so parallel writers never share a temporary file.
+fs::path temporary_beside(const fs::path& target) {
   static std::atomic<unsigned> counter{0};
+  return target.parent_path() /
+         ("." + target.filename().string() + ".tmp" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
+}
+
+// rename() replaces a file, or an empty folder only: a finished folder replaces an earlier one by
+// two renames, the earlier one moved aside under a temporary name (and removed), never mixed.
+void move_into_place(const fs::path& temporary, const fs::path& target) {
+  if (fs::is_directory(temporary) && fs::is_directory(target)) {
+    const fs::path aside = temporary_beside(target);
+    fs::rename(target, aside);
+    fs::rename(temporary, target);
+    std::error_code ignored;
+    fs::remove_all(aside, ignored);
+    return;
+  }
+  fs::rename(temporary, target);
+}
+
+}  // namespace
+
+void write_atomically(const fs::path& target, const std::function<void(const fs::path&)>& write) {
   std::error_code error;
   if (target.has_parent_path()) fs::create_directories(target.parent_path(), error);
   if (error) {
     throw GeometryError(target.string() + ": cannot create its folder " + target.parent_path().string() + " (" +
                         error.message() + ")");
   }
-  // Hidden, and unique per process and call, so parallel writers never share a temporary file.
-  const fs::path temporary = target.parent_path() / ("." + target.filename().string() + ".tmp" +
-                                                     std::to_string(::getpid()) + "-" +
-                                                     std::to_string(counter++));
+  const fs::path temporary = temporary_beside(target);
   try {
     write(temporary);
-    fs::rename(temporary, target);
+    move_into_place(temporary, target);
   } catch (const fs::filesystem_error& e) {
-    fs::remove(temporary, error);
-    throw GeometryError(target.string() + ": cannot move the finished file into place (" + e.code().message() + ")");
+    fs::remove_all(temporary, error);
+    throw GeometryError(target.string() + ": cannot write or move the finished file into place (" +
+                        e.code().message() + ")");
   } catch (...) {
-    fs::remove(temporary, error);
+    fs::remove_all(temporary, error);
     throw;
   }
 }
@@ -42,6 +67,37 @@ void write_text_atomically(const fs::path& target, const std::string& text) {
     out.close();
     if (!out) throw GeometryError(target.string() + ": cannot write (disk full or no permission?)");
   });
+}
+
+bool is_temporary_name(const std::string& name, long* pid) {
+  // ".TARGET.tmpPID-COUNTER", as write_atomically names them.
+  const size_t tmp = name.rfind(".tmp");
+  if (name.size() < 2 || name[0] != '.' || tmp == std::string::npos || tmp == 0) return false;
+  const size_t dash = name.find('-', tmp);
+  if (dash == std::string::npos || dash == tmp + 4 || dash + 1 == name.size()) return false;
+  auto digits = [&](size_t begin, size_t end) {
+    for (size_t i = begin; i < end; ++i) {
+      if (name[i] < '0' || name[i] > '9') return false;
+    }
+    return end - begin < 12;
+  };
+  if (!digits(tmp + 4, dash) || !digits(dash + 1, name.size())) return false;
+  if (pid) *pid = std::stol(name.substr(tmp + 4, dash - tmp - 4));
+  return true;
+}
+
+std::vector<fs::path> remove_stale_temporaries(const fs::path& folder) {
+  std::vector<fs::path> removed;
+  std::error_code error;
+  if (!fs::is_directory(folder, error)) return removed;
+  for (const fs::directory_entry& entry : fs::directory_iterator(folder, error)) {
+    long pid = 0;
+    if (!is_temporary_name(entry.path().filename().string(), &pid)) continue;
+    // kill(pid, 0) fails with ESRCH only when no such process exists (EPERM: it exists, not ours).
+    const bool writer_alive = pid == ::getpid() || ::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM;
+    if (!writer_alive && fs::remove_all(entry.path(), error) > 0) removed.push_back(entry.path());
+  }
+  return removed;
 }
 
 }  // namespace auvnet::geometry

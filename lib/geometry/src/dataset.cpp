@@ -1,5 +1,7 @@
 #include "auvnet/geometry/dataset.h"
 
+#include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -94,10 +96,33 @@ ShapeRecord read_record(const hdf5::File& file) {
     r.prior_targets.masks = read_matrix<MaskMatrix>(file, "prior_masks", -1, p);
     r.prior_targets.uv = read_matrix<UvMatrix>(file, "prior_uv", 2, p);
   }
+  check_record(file.path(), r);
   return r;
 }
 
 }  // namespace
+
+void check_record(const fs::path& file, const ShapeRecord& r) {
+  auto fail = [&](const std::string& what) { throw GeometryError(file.string() + ": " + what); };
+  // Everything downstream (the fit, the export) would turn one NaN into NaN weights or UVs.
+  if (!r.cloud.points.allFinite()) fail("'vertices' holds NaN or infinite values");
+  if (!r.cloud.normals.allFinite()) fail("'normals' holds NaN or infinite values");
+  if (!r.cloud.colors.allFinite()) fail("'colors' holds NaN or infinite values");
+  if (!std::all_of(r.voxels.values.begin(), r.voxels.values.end(), [](float v) { return std::isfinite(v); })) {
+    fail("'voxel_color' holds NaN or infinite values");
+  }
+  if (!r.transform.allFinite()) fail("'transform' holds NaN or infinite values");
+  if (!r.prior.empty() && (!r.prior_targets.masks.allFinite() || !r.prior_targets.uv.allFinite())) {
+    fail("the prior targets hold NaN or infinite values");
+  }
+  const Eigen::Index points = r.cloud.points.rows();
+  if (r.neighbours.indices.size() > 0 &&
+      (r.neighbours.indices.minCoeff() < -1 || r.neighbours.indices.maxCoeff() >= points)) {  // -1 pads a list
+    fail("'neighbours' holds point indices outside -1.." + std::to_string(points - 1));
+  }
+  // The counts are of every neighbour within the radius, also those beyond the stored columns.
+  if (r.neighbours.counts.size() > 0 && r.neighbours.counts.minCoeff() < 0) fail("'neighbour_counts' is negative");
+}
 
 fs::path shape_file(const fs::path& dataset, const std::string& name) {
   return dataset / "shapes" / name / kShapeFileName;

@@ -1,5 +1,7 @@
 #include <nlohmann/json.hpp>
 
+#include <Eigen/Geometry>
+#include <cmath>
 #include <cstring>
 #include <map>
 #include <opencv2/imgcodecs.hpp>
@@ -45,6 +47,19 @@ bool translucent(const Material& material) {
   return lowest < 255.0;
 }
 
+// glTF requires unit normals. A corner normal of zero length (meshes with degenerate faces have
+// them) takes its face's normal; a face without area has none, and any unit vector will do, as
+// nothing of such a face is ever shaded.
+Eigen::Vector3f unit_normal(const Mesh& mesh, Eigen::Index f, const Eigen::Vector3d& given) {
+  const double length = given.norm();
+  if (length > 1e-12 && std::isfinite(length)) return (given / length).cast<float>();
+  const Eigen::Vector3d a = mesh.V.row(mesh.F(f, 0)), b = mesh.V.row(mesh.F(f, 1)), c = mesh.V.row(mesh.F(f, 2));
+  const Eigen::Vector3d face = (b - a).cross(c - a);
+  const double area = face.norm();
+  if (area > 0.0 && std::isfinite(area)) return (face / area).cast<float>();
+  return Eigen::Vector3f::UnitZ();
+}
+
 }  // namespace
 
 void write_glb(const fs::path& glb, const Mesh& mesh) {
@@ -73,7 +88,8 @@ void write_glb(const fs::path& glb, const Mesh& mesh) {
             coordinates.push_back(static_cast<float>(1.0 - mesh.UV(mesh.FUV(f, c), 1)));
           }
           if (normals) {
-            for (int d = 0; d < 3; ++d) directions.push_back(static_cast<float>(mesh.N(mesh.FN(f, c), d)));
+            const Eigen::Vector3f n = unit_normal(mesh, f, mesh.N.row(mesh.FN(f, c)).transpose());
+            directions.insert(directions.end(), {n.x(), n.y(), n.z()});
           }
         }
         indices.push_back(it->second);

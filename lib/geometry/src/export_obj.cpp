@@ -76,6 +76,7 @@ std::string obj_text(const Mesh& mesh, const fs::path& obj) {
 }  // namespace
 
 void write_obj(const fs::path& obj, const Mesh& mesh) {
+  check_mesh(mesh, obj.string());  // no "nan" coordinates, no index past its array
   for (size_t k = 0; k < mesh.materials.size(); ++k) {
     if (!mesh.materials[k].texture.empty()) {
       write_png_rgba(obj.parent_path() / texture_file_name(mesh, k, obj), mesh.materials[k].texture);

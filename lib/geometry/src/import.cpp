@@ -12,6 +12,8 @@
 #include <opencv2/imgproc.hpp>
 
 #include "auvnet/geometry/error.h"
+#include "obj_checks.h"
+#include "ply_checks.h"
 
 namespace fs = std::filesystem;
 
@@ -187,6 +189,9 @@ class MeshBuilder {
     if (has_normals) {
       for (unsigned v = 0; v < source.mNumVertices; ++v) {
         aiVector3D n = normal_transform * source.mNormals[v];
+        // A NaN normal (in the file, or from a singular node transform) says nothing: 0, so
+        // it neither flips the winding nor reaches a written file as NaN.
+        if (!std::isfinite(n.x) || !std::isfinite(n.y) || !std::isfinite(n.z)) n = aiVector3D(0, 0, 0);
         normals_.push_back({n.x, n.y, n.z});
       }
     }
@@ -286,6 +291,10 @@ bool is_mesh_extension(const std::string& extension) {
 
 Mesh load_mesh(const fs::path& path, const ImportOptions& options) {
   if (!fs::is_regular_file(path)) throw GeometryError(path.string() + ": no such file");
+  std::string extension = path.extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return std::tolower(c); });
+  if (extension == ".obj") check_obj_text(path, options.warn);
+  if (extension == ".ply") check_ply_header(path);
   Assimp::Importer importer;
   // Drop points and lines; keep only triangles.
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);

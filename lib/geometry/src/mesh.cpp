@@ -34,6 +34,10 @@ void check_mesh(const Mesh& mesh, const std::string& what) {
     throw GeometryError(what + ": vertices and faces must have 3 columns");
   }
   if (!mesh.V.allFinite()) throw GeometryError(what + ": vertex coordinates are NaN or infinite");
+  // A NaN texture coordinate or normal would be written out as "nan" (or read back as 0 by
+  // some parsers): refused wherever a mesh enters or leaves.
+  if (mesh.has_uvs() && !mesh.UV.allFinite()) throw GeometryError(what + ": texture coordinates are NaN or infinite");
+  if (mesh.has_normals() && !mesh.N.allFinite()) throw GeometryError(what + ": normals are NaN or infinite");
   check_indices(mesh.F, mesh.V.rows(), what, "vertex");
   if (mesh.has_uvs()) check_indices(mesh.FUV, mesh.UV.rows(), what, "texture coordinate");
   if (mesh.has_normals()) check_indices(mesh.FN, mesh.N.rows(), what, "normal");

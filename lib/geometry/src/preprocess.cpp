@@ -18,7 +18,8 @@ std::string PreprocessSettings::to_json() const {
   if (points <= 0) throw GeometryError("the point count must be positive");
   if (voxel_resolution <= 0) throw GeometryError("the voxel resolution must be positive");
   if (!(neighbour_radius > 0.0f)) throw GeometryError("the neighbour radius must be positive");
-  if (neighbours_per_point < 0) throw GeometryError("the neighbours per point must not be negative");
+  // With no neighbours the smoothness loss is silently 0: refused rather than stored.
+  if (neighbours_per_point < 1) throw GeometryError("the neighbours per point must be at least 1");
   if (simplify_faces < 0) throw GeometryError("the simplification face count must not be negative");
   const nlohmann::json json = {
       {"source_up", axis_name(source.up)}, {"source_front", axis_name(source.front)},

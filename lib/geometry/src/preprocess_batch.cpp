@@ -5,6 +5,7 @@
 #include <mutex>
 #include <thread>
 
+#include "auvnet/geometry/atomic_file.h"
 #include "auvnet/geometry/dataset.h"
 #include "auvnet/geometry/error.h"
 
@@ -40,11 +41,33 @@ std::vector<ShapeSource> select_shard(const std::vector<ShapeSource>& shapes, co
 
 namespace {
 
+// A shape file counts as done only when it was made with these settings and reads back whole:
+// the settings attribute alone says nothing of a dataset lost or damaged since.
+bool is_complete(const std::filesystem::path& file, const std::string& settings_json) {
+  if (read_shape_settings(file) != settings_json) return false;
+  try {
+    read_shape(file);
+    return true;
+  } catch (const GeometryError&) {
+    return false;
+  }
+}
+
+// A killed run leaves its temporary files beside the shape files; no later run would replace them.
+void remove_stale_files(const std::filesystem::path& dataset) {
+  remove_stale_temporaries(dataset);
+  std::error_code error;
+  if (!std::filesystem::is_directory(dataset / "shapes", error)) return;
+  for (const auto& folder : std::filesystem::directory_iterator(dataset / "shapes", error)) {
+    remove_stale_temporaries(folder.path());
+  }
+}
+
 ShapeResult run_one(const ShapeSource& source, const std::filesystem::path& dataset,
                     const PreprocessSettings& settings, const std::string& settings_json) {
   ShapeResult result;
   result.source = source;
-  if (read_shape_settings(shape_file(dataset, source.name)) == settings_json) {
+  if (is_complete(shape_file(dataset, source.name), settings_json)) {
     result.outcome = Outcome::skipped;
     return result;
   }
@@ -66,6 +89,8 @@ std::vector<ShapeResult> preprocess_batch(const std::vector<ShapeSource>& shapes
                                           const PreprocessSettings& settings, int jobs,
                                           const std::function<void(const ShapeResult&)>& on_done) {
   const std::string settings_json = settings.to_json();  // validates before any work starts
+  if (jobs < 1) throw GeometryError("the job count must be at least 1, not " + std::to_string(jobs));
+  remove_stale_files(dataset);
   std::vector<ShapeResult> results(shapes.size());
   std::atomic<size_t> next{0};
   std::mutex report;

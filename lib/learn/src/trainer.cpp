@@ -1,11 +1,15 @@
 #include "auvnet/learn/trainer.h"
 
+#include <cmath>
+#include <fstream>
 #include <numeric>
+#include <sstream>
 
 #include "auvnet/common/random.h"
 #include "auvnet/common/stopwatch.h"
 #include "auvnet/learn/error.h"
 #include "autocast_guard.h"
+#include "zip_checksums.h"
 
 namespace fs = std::filesystem;
 
@@ -34,6 +38,18 @@ AuvNetOutput in_fp32(const AuvNetOutput& out) {
   AuvNetOutput f{out.uv.to(torch::kFloat), out.masks.to(torch::kFloat), {}};
   for (const torch::Tensor& c : out.channels) f.channels.push_back(c.to(torch::kFloat));
   return f;
+}
+
+std::string describe_terms(const LossTerms& t, const torch::Tensor& total) {
+  const std::pair<const char*, torch::Tensor> terms[] = {{"color", t.color}, {"normal", t.normal}, {"xyz", t.xyz},
+                                                         {"smooth", t.smooth}, {"prior", t.prior}, {"fold", t.fold},
+                                                         {"total", total}};
+  std::string text;
+  for (const auto& [name, value] : terms) {
+    if (!value.defined()) continue;
+    text += (text.empty() ? "" : " ") + std::string(name) + " " + std::to_string(value.item<double>());
+  }
+  return text;
 }
 
 }  // namespace
@@ -73,7 +89,15 @@ LossTerms Trainer::step(const TrainingShape& shape, const LossWeights& schedule_
   }
   if (options_.precision != Precision::fp32) out = in_fp32(out);
   LossTerms terms = compute_losses(out, truth, batch, weights.prior > 0);
-  terms.total(weights).backward();
+  const torch::Tensor total = terms.total(weights);
+  // Checked before the weights change: a NaN step would spoil every later one and the next
+  // checkpoint, while stopping here leaves the model (and the last checkpoint) as they were.
+  if (!std::isfinite(total.item<double>())) {
+    throw LearnError("epoch " + std::to_string(epoch_ + 1) + ", step " + std::to_string(step_ + 1) + ", shape '" +
+                     shape.name + "': the loss is not a finite number (" + describe_terms(terms, total) +
+                     "); training stopped before this step changed the weights");
+  }
+  total.backward();
   optimizer_->step();
   return terms;
 }
@@ -139,13 +163,21 @@ void Trainer::save(const fs::path& file, const std::map<std::string, std::string
   archive.write("sums", sums_);
   archive.write("shapes", c10::IValue(joined_names(shapes_)));
   archive.write("seed", c10::IValue(static_cast<int64_t>(options_.seed)));
-  // Beside the target, then renamed: a crash mid-write never leaves a broken checkpoint behind.
+  // Into memory first: LibTorch's file writer reports a full disk from its destructor, which
+  // ends the process. Then beside the target, checked, and renamed: a crash or a full disk
+  // mid-write never leaves a broken checkpoint (or a temporary one) behind.
+  std::ostringstream bytes;
+  archive.save_to(bytes);
+  const std::string contents = bytes.str();
   const fs::path temporary = file.parent_path() / ("." + file.filename().string() + ".tmp");
+  std::error_code ignored;
   try {
-    archive.save_to(temporary.string());
+    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    out.write(contents.data(), static_cast<std::streamsize>(contents.size()));
+    out.close();
+    if (!out) throw std::runtime_error("disk full or no permission?");
     fs::rename(temporary, file);
   } catch (const std::exception& e) {
-    std::error_code ignored;
     fs::remove(temporary, ignored);
     throw LearnError(file.string() + ": cannot write the checkpoint (" + e.what() + ")");
   }
@@ -153,6 +185,7 @@ void Trainer::save(const fs::path& file, const std::map<std::string, std::string
 
 std::map<std::string, std::string> Trainer::load(const fs::path& file) {
   if (!fs::is_regular_file(file)) throw LearnError(file.string() + ": no checkpoint");
+  verify_zip_checksums(file);
   torch::serialize::InputArchive archive, model_archive, optimizer_archive, metadata_archive;
   c10::IValue epoch, step, shapes, seed;
   try {
@@ -196,6 +229,7 @@ void Trainer::load_model(const fs::path& file) { load_model_parameters(model_, f
 
 int load_model_parameters(AuvNet& model, const fs::path& file, torch::Device device) {
   if (!fs::is_regular_file(file)) throw LearnError(file.string() + ": no checkpoint");
+  verify_zip_checksums(file);
   try {
     torch::serialize::InputArchive archive, model_archive;
     archive.load_from(file.string(), device);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <thread>
 
+#include "auvnet/common/threads.h"
 #include "auvnet/geometry/surface_point.h"
 #include "auvnet/texture/seams.h"
 
@@ -47,11 +48,8 @@ AlignedShape align_shape(const SurfaceMapper& mapper, const ChartFrames& frames,
                            &shape.fold_free);
   }
   shape.charts.resize(frames.charts());
-  std::vector<std::thread> workers;
-  for (int k = 0; k < frames.charts(); ++k) {
-    workers.emplace_back([&, k] { shape.charts[k] = chart_texture(mesh, uvs.UV, uvs.FUV, face_chart, k, options); });
-  }
-  for (std::thread& worker : workers) worker.join();
+  run_on_threads(frames.charts(),
+                 [&](int k) { shape.charts[k] = chart_texture(mesh, uvs.UV, uvs.FUV, face_chart, k, options); });
 
   geometry::Mesh& out = shape.mesh;
   out.V = mesh.V;

@@ -7,9 +7,18 @@
 
 namespace auvnet::texture {
 
+void check_texture_options(const TextureOptions& options) {
+  if (options.size < 1 || options.size > kMaxTextureSize) {
+    throw TextureError("the texture size must be from 1 to " + std::to_string(kMaxTextureSize) + ", not " +
+                       std::to_string(options.size));
+  }
+  if (options.gutter < 0) throw TextureError("the gutter must not be negative");
+  if (options.inpaint_reduction < 1) throw TextureError("the inpainting reduction must be at least 1");
+}
+
 ChartTexture chart_texture(const geometry::Mesh& mesh, const Eigen::MatrixXd& UV, const Eigen::MatrixXi& FUV,
                            const Eigen::VectorXi& face_chart, int chart, const TextureOptions& options) {
-  if (options.size <= 0) throw TextureError("the texture size must be positive");
+  check_texture_options(options);
   std::vector<int> faces;
   Eigen::VectorXd outwards(mesh.F.rows());
   for (Eigen::Index f = 0; f < mesh.F.rows(); ++f) {

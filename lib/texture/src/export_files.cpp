@@ -2,6 +2,7 @@
 
 #include <Eigen/LU>
 
+#include "auvnet/geometry/atomic_file.h"
 #include "auvnet/geometry/error.h"
 #include "auvnet/geometry/export.h"
 #include "auvnet/geometry/frame.h"
@@ -36,11 +37,16 @@ void write_aligned_shape(const fs::path& folder, const AlignedShape& shape, Expo
     geometry::transform_mesh(atlas, back);
   }
   try {
-    geometry::write_obj(folder / "model.obj", charts);
-    geometry::write_obj(folder / "model_atlas.obj", atlas);
-    geometry::write_glb(folder / "model.glb", charts);
+    geometry::write_atomically(folder, [&](const fs::path& partial) {
+      fs::create_directories(partial);
+      geometry::write_obj(partial / "model.obj", charts);
+      geometry::write_obj(partial / "model_atlas.obj", atlas);
+      geometry::write_glb(partial / "model.glb", charts);
+    });
   } catch (const geometry::GeometryError& e) {
     throw TextureError(e.what());
+  } catch (const fs::filesystem_error& e) {
+    throw TextureError(folder.string() + ": cannot write (" + e.code().message() + ")");
   }
 }
 

@@ -4,6 +4,7 @@
 
 #include "auvnet/common/names.h"
 #include "auvnet/common/stopwatch.h"
+#include "auvnet/geometry/atomic_file.h"
 #include "auvnet/geometry/dataset.h"
 #include "auvnet/geometry/error.h"
 #include "auvnet/geometry/shape_mesh.h"
@@ -18,6 +19,7 @@ std::vector<ExportedShapeReport> export_run(const ExportOptions& options, const 
   auto say = [&](const std::string& text) {
     if (callbacks.message) callbacks.message(text);
   };
+  check_texture_options(options.texture);
   const SurfaceMapper mapper(options.run, options.threads);
   const fs::path dataset = options.dataset.empty() ? mapper.dataset() : options.dataset;
   std::vector<geometry::ManifestEntry> entries;
@@ -40,6 +42,11 @@ std::vector<ExportedShapeReport> export_run(const ExportOptions& options, const 
   if (!fs::exists(chart_frames_file(options.run))) say("fitting the chart frames on " + mapper.dataset().string());
   const ChartFrames frames = run_chart_frames(mapper, options.run);
 
+  // A shape folder is renamed into place only once complete (export_files.h); a killed export
+  // leaves its unfinished folder under a temporary name, removed here, and the shape is redone.
+  for (const fs::path& stale : geometry::remove_stale_temporaries(options.out)) {
+    say("removed " + stale.string() + ", left by an export that did not finish");
+  }
   std::vector<ExportedShapeReport> reports;
   for (size_t i = 0; i < entries.size(); ++i) {
     const geometry::ManifestEntry& entry = entries[i];
@@ -61,9 +68,8 @@ std::vector<ExportedShapeReport> export_run(const ExportOptions& options, const 
         report.bad_faces_before += chart.bad_before;
         report.bad_faces_after += chart.bad_after;
       }
-    } catch (const std::exception& e) {  // GeometryError, TextureError, LibTorch's c10::Error
-      say(entry.name + ": not exported: " + e.what());
-      continue;
+    } catch (const std::exception& e) {  // GeometryError, TextureError, LibTorch's c10::Error, bad_alloc
+      report.failure = e.what();
     }
     reports.push_back(report);
     if (callbacks.on_shape) callbacks.on_shape(report, i + 1, entries.size());

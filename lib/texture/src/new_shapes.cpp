@@ -50,6 +50,7 @@ NewShapesReport fit_new_shapes(const NewShapesOptions& o, const std::function<vo
     if (message) message(text);
   };
   if (o.meshes.empty()) throw TextureError("no meshes to fit");
+  check_texture_options(o.texture);  // before the minutes of fitting, not after
   NewShapesReport report;
   Stopwatch clock;
   const fs::path dataset = o.out / "dataset", fit = o.out / "fit";
@@ -104,13 +105,12 @@ NewShapesReport fit_new_shapes(const NewShapesOptions& o, const std::function<vo
   exporting.threads = o.threads;
   ExportCallbacks callbacks;
   callbacks.message = say;
-  size_t exported = 0;
   callbacks.on_shape = [&](const ExportedShapeReport& r, size_t, size_t) {
-    ++exported;
-    say("exported " + r.name + " into " + (exporting.out / r.name).string());
+    if (r.failure.empty()) say("exported " + r.name + " into " + (exporting.out / r.name).string());
   };
-  export_run(exporting, callbacks);
-  if (exported != report.names.size()) throw TextureError("not every new shape could be exported (see above)");
+  for (const ExportedShapeReport& r : export_run(exporting, callbacks)) {
+    if (!r.failure.empty()) throw TextureError(r.name + ": not exported: " + r.failure);
+  }
   report.export_seconds = clock.lap();
   return report;
 }

@@ -13,6 +13,11 @@ namespace auvnet::texture {
 
 cv::Mat render_preview(const geometry::Mesh& mesh, const Eigen::Vector3d& eye, const Eigen::Vector3d& up, int width,
                        int height) {
+  if (width < 1 || height < 1 || width > 16384 || height > 16384) {
+    throw TextureError("a preview of " + std::to_string(width) + " x " + std::to_string(height) +
+                       " pixels: each side must be from 1 to 16384");
+  }
+  if (mesh.V.rows() == 0) throw TextureError("a preview of a mesh without vertices");
   const Eigen::Vector3d lo = mesh.V.colwise().minCoeff(), hi = mesh.V.colwise().maxCoeff();
   const Eigen::Vector3d centre = 0.5 * (lo + hi);
   const Eigen::Vector3d back = eye.normalized();  // from the mesh towards the viewer

@@ -1,11 +1,14 @@
 #include "auvnet/learn/io/fit.h"
 
-#include <fstream>
+#include <sstream>
+#include <vector>
 #include <nlohmann/json.hpp>
 
 #include "auvnet/learn/error.h"
 #include "auvnet/learn/io/preset_file.h"
 #include "auvnet/learn/io/training_set_file.h"
+#include "auvnet/geometry/atomic_file.h"
+#include "run_lock.h"
 #include "run_training.h"
 #include "text_file.h"
 
@@ -56,14 +59,36 @@ RunSettings resumed_run(const FitOptions& o) {
   }
 }
 
-// Keeps the log lines of the epochs the checkpoint has (a crash may have logged later ones).
-void trim_log(const fs::path& log, int epochs_done) {
-  std::ifstream in(log);
-  std::string kept, line;
-  while (std::getline(in, line)) {
-    if (!line.empty() && json::parse(line).at("epoch").get<int>() < epochs_done) kept += line + "\n";
+// Keeps the log lines of the epochs the checkpoint has (a crash may have logged later ones). A
+// process killed while appending leaves a torn last line: dropped, as its epoch is redone. A
+// damaged line before the last is refused: the log is not the run's.
+void trim_log(const fs::path& log, int epochs_done, const std::function<void(const std::string&)>& say) {
+  std::istringstream in(fs::exists(log) ? read_text(log) : std::string());
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) {
+    if (!line.empty()) lines.push_back(line);
+  }
+  std::string kept;
+  for (size_t i = 0; i < lines.size(); ++i) {
+    try {
+      if (json::parse(lines[i]).at("epoch").get<int>() < epochs_done) kept += lines[i] + "\n";
+    } catch (const json::exception& e) {
+      if (i + 1 < lines.size()) {
+        throw LearnError(log.string() + ": line " + std::to_string(i + 1) + " is not a log entry (" + e.what() + ")");
+      }
+      say("warning: " + log.string() + ": its last line is incomplete (the run was killed while writing it); dropped");
+    }
   }
   write_text(log, kept);
+}
+
+// What a killed process leaves in the run folder and no later write replaces: the checkpoint's
+// temporary file and those of the atomic writers. Called with the run's lock held.
+void remove_stale_files(const fs::path& run) {
+  std::error_code ignored;
+  fs::remove(run / ("." + checkpoint_file(run).filename().string() + ".tmp"), ignored);
+  geometry::remove_stale_temporaries(run);
+  geometry::remove_stale_temporaries(run / "previews");
 }
 
 }  // namespace
@@ -72,6 +97,9 @@ FitResult fit(const FitOptions& o, const FitCallbacks& callbacks) {
   auto say = [&](const std::string& text) {
     if (callbacks.message) callbacks.message(text);
   };
+  if (o.resume && !fs::is_directory(o.run)) throw LearnError(o.run.string() + ": no run folder to resume");
+  const RunLock lock(o.run);  // held until the fit returns or throws
+  remove_stale_files(o.run);
   LearnPreset preset;
   RunSettings settings;
   if (o.resume) {
@@ -103,7 +131,7 @@ FitResult fit(const FitOptions& o, const FitCallbacks& callbacks) {
   const fs::path log = o.run / "losses.jsonl";
   if (o.resume) {
     trainer.load(checkpoint_file(o.run));
-    trim_log(log, trainer.epoch());
+    trim_log(log, trainer.epoch(), say);
     say("resuming at epoch " + std::to_string(trainer.epoch() + 1) + ", step " + std::to_string(trainer.step_in_epoch()));
   }
   say(std::to_string(trainer.shapes().size()) + " shapes, " + std::to_string(trainer.schedule().total_epochs()) +

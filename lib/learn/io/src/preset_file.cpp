@@ -1,6 +1,8 @@
 #include "auvnet/learn/io/preset_file.h"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <toml++/toml.h>
 #include <vector>
 
@@ -18,6 +20,8 @@ namespace {
 // Reads the keys of one table, refusing any it does not know.
 class TableReader {
  public:
+  static constexpr int64_t kLargest = std::numeric_limits<int>::max();
+
   TableReader(const toml::table& table, std::string where, const fs::path& file)
       : table_(table), where_(std::move(where)), file_(file) {}
 
@@ -37,6 +41,8 @@ class TableReader {
       if (!node->is_integer()) fail("'" + std::string(key) + "' must be an integer");
       const int64_t value = node->as_integer()->get();
       if (value < minimum) fail("'" + std::string(key) + "' must be at least " + std::to_string(minimum));
+      // TOML integers are 64-bit; a larger value would wrap (4294967297 epochs would run 1).
+      if (value > kLargest) fail("'" + std::string(key) + "' must be at most " + std::to_string(kLargest));
       out = static_cast<int>(value);
     }
   }
@@ -45,7 +51,7 @@ class TableReader {
     if (const toml::node* node = table_.get(key)) {
       if (!node->is_number()) fail("'" + std::string(key) + "' must be a number");
       out = node->is_integer() ? static_cast<double>(node->as_integer()->get()) : node->as_floating_point()->get();
-      if (!(out >= 0)) fail("'" + std::string(key) + "' must not be negative");
+      if (!(out >= 0) || !std::isfinite(out)) fail("'" + std::string(key) + "' must be a finite number, not negative");
     }
   }
 
@@ -63,7 +69,9 @@ class TableReader {
     if (array == nullptr) fail("'" + std::string(key) + "' must be an array of integers");
     out.clear();
     for (const toml::node& item : *array) {
-      if (!item.is_integer() || item.as_integer()->get() < 1) fail("'" + std::string(key) + "' must hold positive integers");
+      if (!item.is_integer() || item.as_integer()->get() < 1 || item.as_integer()->get() > kLargest) {
+        fail("'" + std::string(key) + "' must hold integers from 1 to " + std::to_string(kLargest));
+      }
       out.push_back(static_cast<int>(item.as_integer()->get()));
     }
   }

@@ -43,6 +43,10 @@ void write_shape(const std::filesystem::path& file, const ShapeRecord& record);
 // Reads a whole record back. Throws GeometryError naming the file and what is missing.
 ShapeRecord read_shape(const std::filesystem::path& file);
 
+// Throws GeometryError naming `file` when the record's values cannot be trained on or exported:
+// NaN or infinite numbers, neighbour indices outside the cloud. read_shape calls it.
+void check_record(const std::filesystem::path& file, const ShapeRecord& r);
+
 // Reads only the `settings` attribute ("" when the file is absent or unreadable).
 std::string read_shape_settings(const std::filesystem::path& file);
 

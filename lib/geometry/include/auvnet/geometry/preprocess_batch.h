@@ -31,9 +31,10 @@ struct ShapeResult {
   StageTimes times;
 };
 
-// Runs preprocess_shape over `shapes` with `jobs` worker threads. A shape whose file exists and
-// was made with the same settings is skipped. `on_done` is called once per shape, one call at a
-// time, as shapes finish. Finally writes the dataset manifest.
+// Runs preprocess_shape over `shapes` with `jobs` (>= 1) worker threads. A shape whose file was
+// made with the same settings and reads back whole is skipped. Temporary files left by a killed
+// run are removed first. `on_done` is called once per shape, one call at a time, as shapes
+// finish. Finally writes the dataset manifest.
 //   returns one result per shape, in the order of `shapes`
 std::vector<ShapeResult> preprocess_batch(const std::vector<ShapeSource>& shapes,
                                           const std::filesystem::path& dataset,

@@ -56,7 +56,8 @@ class Trainer {
           std::vector<TrainingShape> shapes, torch::Device device);
 
   // One Adam step on one shape (without the colour term when it is untextured); returns the
-  // terms (before the step).
+  // terms (before the step). Throws LearnError, the weights untouched, when the loss is NaN or
+  // infinite.
   LossTerms step(const TrainingShape& shape, const LossWeights& weights, std::uint64_t seed);
 
   // Trains from the current position until the schedule ends (returns true) or should_stop says so
@@ -66,7 +67,7 @@ class Trainer {
   // Writes model, optimiser, position and `metadata` to `file` atomically (temporary + rename).
   void save(const std::filesystem::path& file, const std::map<std::string, std::string>& metadata = {}) const;
   // Restores what save() wrote; returns its metadata. Throws LearnError naming the file when it
-  // cannot be read or was made for other shapes.
+  // cannot be read, fails its members' checksums (damaged) or was made for other shapes.
   std::map<std::string, std::string> load(const std::filesystem::path& file);
   // Takes only the model parameters of a checkpoint written by save(), from any run of the same
   // model options (the starting point of a fit of new shapes). Throws LearnError naming the file.
@@ -98,7 +99,8 @@ class Trainer {
 
 // Loads the model parameters of a checkpoint written by Trainer::save into `model` (in place, so
 // parameters keep their requires_grad); returns the checkpoint's complete epochs. Throws
-// LearnError naming the file when it is absent or holds no model of these options.
+// LearnError naming the file when it is absent, damaged (checksums) or holds no model of these
+// options.
 int load_model_parameters(AuvNet& model, const std::filesystem::path& file, torch::Device device);
 
 }  // namespace auvnet::learn

@@ -24,6 +24,14 @@ struct TextureOptions {
   int threads = 0;                     // threads for the untangling; 0: all cores
 };
 
+// The largest chart image: 8192^2 texels take 256 MB as RGBA and as much again for the face
+// index, per chart and with the charts made side by side; larger ones fail for memory anyway.
+constexpr int kMaxTextureSize = 8192;
+
+// Throws TextureError when the options cannot make an image (size outside 1..kMaxTextureSize, a
+// negative gutter, an inpainting reduction below 1): callers check before any long work.
+void check_texture_options(const TextureOptions& options);
+
 struct ChartTexture {
   cv::Mat rgba;  // size x size CV_8UC4 RGBA, row 0 at the top (v = 1)
   // size x size CV_32S: the face whose inside covers the texel centre, or whose border lies within

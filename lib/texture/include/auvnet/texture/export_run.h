@@ -23,6 +23,9 @@ struct ExportOptions {
 
 struct ExportedShapeReport {
   std::string name;
+  // Empty when the shape's files were written; else why not (the error's message). The shape's
+  // earlier export, if any, is then left as it was.
+  std::string failure;
   long faces = 0, texture_coordinates = 0;
   double load_seconds = 0, map_seconds = 0, write_seconds = 0;
   // The fold-free step (within map_seconds): its time, and the flipped or collapsed UV faces
@@ -36,9 +39,11 @@ struct ExportCallbacks {
   std::function<void(const ExportedShapeReport&, size_t done, size_t total)> on_shape;
 };
 
-// Exports the shapes; a shape that fails is reported through `message` and the others still
-// exported. Returns the reports of the shapes written. Throws TextureError for a bad run,
-// dataset or shape name.
+// Exports the shapes; a shape that fails is reported (its `failure` set) and the others still
+// exported. `on_shape` is called for every shape, written or failed, and
+// the result holds one report per shape. Temporary folders of an export killed earlier in
+// `out` are removed first. Throws TextureError for bad options, a bad run, dataset or shape
+// name, before any shape is exported.
 std::vector<ExportedShapeReport> export_run(const ExportOptions& options, const ExportCallbacks& callbacks);
 
 }  // namespace auvnet::texture

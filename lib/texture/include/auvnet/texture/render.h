@@ -12,6 +12,7 @@ namespace auvnet::texture {
 
 // A width x height CV_8UC3 BGR image (ready for cv::imwrite) of the mesh seen from direction
 // `eye` (towards the mesh's bounding-box centre), `up` pointing up in the image; white background.
+// Throws TextureError for a side outside 1..16384 or a mesh without vertices.
 cv::Mat render_preview(const geometry::Mesh& mesh, const Eigen::Vector3d& eye, const Eigen::Vector3d& up, int width,
                        int height);
 

@@ -1,0 +1,39 @@
+# Issue 21's tests: bad input where it enters each layer, and what a killed or starved run leaves.
+# Each would pass no more if the check it names were removed.
+add_executable(reliability_learn_tests checkpoint_test.cpp ${PROJECT_SOURCE_DIR}/tests/learn/synthetic_shapes.cpp)
+# The checksum reader is private to the learner: its header is included from lib/learn/src.
+target_include_directories(reliability_learn_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/learn
+  ${PROJECT_SOURCE_DIR}/lib/learn/src)
+target_link_libraries(reliability_learn_tests PRIVATE auvnet::learn GTest::gtest GTest::gtest_main)
+gtest_discover_tests(reliability_learn_tests DISCOVERY_TIMEOUT 120)
+
+add_executable(reliability_tests
+  geometry_inputs_test.cpp
+  fit_recovery_test.cpp
+  texture_outputs_test.cpp
+  ${PROJECT_SOURCE_DIR}/tests/geometry/test_meshes.cpp
+)
+target_include_directories(reliability_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/geometry
+  ${PROJECT_SOURCE_DIR}/tests/learn)
+target_compile_definitions(reliability_tests PRIVATE AUVNET_SHARED_DATA_DIR="${AUVNET_SHARED_DATA_DIR}")
+target_link_libraries(reliability_tests PRIVATE auvnet::texture auvnet::learn_io auvnet::geometry auvnet::common
+  nlohmann_json::nlohmann_json opencv_core GTest::gtest GTest::gtest_main)
+gtest_discover_tests(reliability_tests DISCOVERY_TIMEOUT 120)
+
+# The tools themselves on bad input (cli_cases.sh): the setup preprocesses two sample cars, fits
+# a tiny run and exports it (some 15 s); each case then works in a folder of its own.
+set(AUVNET_CLI_WORK ${CMAKE_CURRENT_BINARY_DIR}/cli)
+set(AUVNET_CLI_CASES export-sizes export-failure-counted export-killed damaged-checkpoint full-disk fit-twice
+    transfer-cell preprocess-counts valid-glb)
+foreach(name setup ${AUVNET_CLI_CASES})
+  add_test(NAME reliability_cli_${name}
+    COMMAND ${CMAKE_COMMAND} -E env GLTF_VALIDATOR=${PROJECT_BINARY_DIR}/tools/node_modules/gltf-validator
+            PYTHON=${AUVNET_PYTHON}
+            bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_cases.sh ${PROJECT_BINARY_DIR}/apps ${PROJECT_SOURCE_DIR}
+            ${AUVNET_CLI_WORK} ${name})
+  if(name STREQUAL "setup")
+    set_tests_properties(reliability_cli_setup PROPERTIES FIXTURES_SETUP reliability_cli)
+  else()
+    set_tests_properties(reliability_cli_${name} PROPERTIES FIXTURES_REQUIRED reliability_cli SKIP_RETURN_CODE 77)
+  endif()
+endforeach()
