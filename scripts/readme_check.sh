@@ -58,17 +58,21 @@ if ((${#commands[@]} == 0)); then
   exit 1
 fi
 
-# FLAG set to VALUE in command $1 (replaced where given, else added before a trailing comment).
+# FLAG set to VALUE in command $1: replaced where the command gives it, else added. A trailing
+# comment is left as it is (it may name the flag with its default).
 set_flag() {
-  local command=$1 flag=$2 value=$3
+  local command=$1 flag=$2 value=$3 comment=
+  if [[ $command == *" #"* ]]; then
+    comment=" #${command#* #}"
+    command=${command%% #*}
+  fi
   if [[ $command =~ (^|[[:space:]])$flag[[:space:]]+[^[:space:]]+ ]]; then
     local given=${BASH_REMATCH[0]}
-    printf '%s' "${command/"$given"/${given%%$flag*}$flag $value}"
-  elif [[ $command == *" #"* ]]; then
-    printf '%s' "${command%% #*} $flag $value #${command#* #}"
+    command=${command/"$given"/${given%%$flag*}$flag $value}
   else
-    printf '%s' "$command $flag $value"
+    command="$command $flag $value"
   fi
+  printf '%s' "$command$comment"
 }
 
 if [[ -z $work ]]; then
