@@ -34,9 +34,11 @@ endif()
 # Installed libraries find their siblings; installed apps find the libraries.
 set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 
-# Presets ship in data/configs; the tools look in the source tree first, then the install.
+# Presets ship in data/configs. The tools built here read the source tree's; installed ones read
+# those installed beside their libraries (lib/geometry/src/dataset_preset.cpp).
 set(AUVNET_SOURCE_CONFIG_DIR "${PROJECT_SOURCE_DIR}/data/configs")
 set(AUVNET_INSTALL_CONFIG_DIR "${CMAKE_INSTALL_FULL_DATADIR}/auvnet/configs")
+file(RELATIVE_PATH AUVNET_CONFIG_DIR_FROM_LIBRARY "${CMAKE_INSTALL_FULL_LIBDIR}" "${AUVNET_INSTALL_CONFIG_DIR}")
 
 # Found here, not in lib/learn: Torch's imported targets are visible only below where it is found.
 find_package(Torch REQUIRED)
@@ -51,7 +53,13 @@ if(AUVNET_BUILD_TESTS)
 endif()
 
 install(DIRECTORY data/configs/ DESTINATION ${CMAKE_INSTALL_DATADIR}/auvnet/configs)
-install(EXPORT auvnetTargets NAMESPACE auvnet:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/auvnet)
+# One targets file per library, so that find_package(auvnet COMPONENTS geometry) loads only what
+# the geometry layer needs (no Torch); cmake/auvnetConfig.cmake.in loads them in layer order.
+foreach(component common geometry learn learn_io texture eval)
+  if(TARGET auvnet_${component})
+    install(EXPORT auvnet_${component}Targets NAMESPACE auvnet:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/auvnet)
+  endif()
+endforeach()
 configure_package_config_file(cmake/auvnetConfig.cmake.in
   ${PROJECT_BINARY_DIR}/auvnetConfig.cmake
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/auvnet)

@@ -10,6 +10,8 @@ PACKAGES=(
   libeigen3-dev libnanoflann-dev libcgal-dev libgmp-dev libmpfr-dev libboost-dev
   libassimp-dev libhdf5-dev
   libopencv-dev
+  # interop headers (lib/geometry/include/auvnet/geometry/interop): their tests and the example
+  libopenmesh-dev
   # apps: CLI parsing, presets, logging, JSON manifests
   libcli11-dev libtomlplusplus-dev libspdlog-dev libfmt-dev nlohmann-json3-dev
   # learner: LibTorch runs its matrix products through libblas.so.3; the OpenMP OpenBLAS

@@ -64,15 +64,18 @@ if(AUVNET_PYTHON)
   add_test(NAME reference_reader_reads_our_files
     COMMAND ${CMAKE_COMMAND} -E env AUVNET_PREPROCESS=$<TARGET_FILE:auv-preprocess>
             ${AUVNET_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/interop/read_with_h5py.py
-            ${CMAKE_CURRENT_BINARY_DIR}/interop ${AUVNET_SAMPLE_DATA_DIR})
+            ${CMAKE_CURRENT_BINARY_DIR}/interop/h5py ${AUVNET_SAMPLE_DATA_DIR})
 endif()
 
-# The library is meant to be linked into other mesh tools: install it, then build and run a
-# separate project that finds it with find_package(auvnet).
+# The library is meant to be linked into other mesh tools: install it, then build and run two
+# separate projects that find it, one with find_package(auvnet COMPONENTS geometry) and no Torch,
+# one with every component.
 add_test(NAME installed_package_links_into_a_consumer
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
-          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer -DDATA_DIR=${AUVNET_SHARED_DATA_DIR}
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
+          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
+
+# Mesh to and from OpenMesh and CGAL::Surface_mesh, and the OpenMesh example (tests/interop).
+add_subdirectory(interop)
 
 # Every command of the README, in order, on the bundled samples at small settings (a few minutes):
 # the README cannot drift from the tools. Alone: ctest --test-dir build -L readme --output-on-failure

@@ -6,5 +6,5 @@ set_target_properties(auvnet_common PROPERTIES EXPORT_NAME common)
 target_include_directories(auvnet_common INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-install(TARGETS auvnet_common EXPORT auvnetTargets)
+install(TARGETS auvnet_common EXPORT auvnet_commonTargets)
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

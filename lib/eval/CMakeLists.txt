@@ -26,6 +26,6 @@ target_include_directories(auvnet_eval PUBLIC
 target_compile_options(auvnet_eval PRIVATE -Wall -Wextra)
 target_link_libraries(auvnet_eval PUBLIC auvnet::texture auvnet::geometry opencv_core
   PRIVATE auvnet::common nlohmann_json::nlohmann_json nanoflann::nanoflann opencv_imgproc opencv_imgcodecs)
-install(TARGETS auvnet_eval EXPORT auvnetTargets
+install(TARGETS auvnet_eval EXPORT auvnet_evalTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

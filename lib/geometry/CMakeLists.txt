@@ -22,6 +22,7 @@ add_library(auvnet_geometry SHARED
   src/frame.cpp
   src/hdf5_file.cpp
   src/import.cpp
+  src/library_folder.cpp
   src/obj_checks.cpp
   src/ply_checks.cpp
   src/mesh.cpp
@@ -55,16 +56,20 @@ target_include_directories(auvnet_geometry PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_options(auvnet_geometry PRIVATE -Wall -Wextra)
+# The preset search (dataset_preset.cpp): the build tree's library reads the source tree's presets,
+# an installed one those of its own prefix, found relative to the library (library_folder.cpp).
 target_compile_definitions(auvnet_geometry PRIVATE
   AUVNET_SOURCE_CONFIG_DIR="${AUVNET_SOURCE_CONFIG_DIR}"
-  AUVNET_INSTALL_CONFIG_DIR="${AUVNET_INSTALL_CONFIG_DIR}")
+  AUVNET_INSTALL_CONFIG_DIR="${AUVNET_INSTALL_CONFIG_DIR}"
+  AUVNET_CONFIG_DIR_FROM_LIBRARY="${AUVNET_CONFIG_DIR_FROM_LIBRARY}"
+  AUVNET_BUILD_LIBRARY_DIR="$<TARGET_FILE_DIR:auvnet_geometry>")
 # Public: the types in the headers. Private: everything only the implementation sees.
 target_link_libraries(auvnet_geometry
   PUBLIC Eigen3::Eigen opencv_core
   PRIVATE auvnet::common CGAL::CGAL opencv_imgproc opencv_imgcodecs opencv_photo assimp::assimp nanoflann::nanoflann HDF5::HDF5
-          tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json fmt::fmt Threads::Threads)
+          tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json fmt::fmt Threads::Threads ${CMAKE_DL_LIBS})
 
-install(TARGETS auvnet_geometry EXPORT auvnetTargets
+install(TARGETS auvnet_geometry EXPORT auvnet_geometryTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

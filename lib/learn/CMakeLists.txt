@@ -46,7 +46,7 @@ elseif(AUVNET_LEARN_ONLY)
 else()
   message(FATAL_ERROR "oneDNN not found (Debian 12: apt-get install libdnnl-dev)")
 endif()
-install(TARGETS auvnet_learn EXPORT auvnetTargets
+install(TARGETS auvnet_learn EXPORT auvnet_learnTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 
@@ -80,7 +80,7 @@ if(NOT AUVNET_LEARN_ONLY)
   target_compile_options(auvnet_learn_io PRIVATE -Wall -Wextra)
   target_link_libraries(auvnet_learn_io PUBLIC auvnet::learn opencv_core  # the align2d headers use cv:: types
     PRIVATE auvnet::geometry tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json opencv_imgproc opencv_imgcodecs opencv_photo)
-  install(TARGETS auvnet_learn_io EXPORT auvnetTargets
+  install(TARGETS auvnet_learn_io EXPORT auvnet_learn_ioTargets
     LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
   install(DIRECTORY io/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 endif()

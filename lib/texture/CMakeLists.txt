@@ -27,6 +27,6 @@ target_compile_options(auvnet_texture PRIVATE -Wall -Wextra)
 # Public: geometry's types in the headers. Private: the learner runs behind SurfaceMapper.
 target_link_libraries(auvnet_texture PUBLIC auvnet::geometry opencv_core
   PRIVATE auvnet::learn_io auvnet::common nlohmann_json::nlohmann_json opencv_imgproc opencv_imgcodecs)
-install(TARGETS auvnet_texture EXPORT auvnetTargets
+install(TARGETS auvnet_texture EXPORT auvnet_textureTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

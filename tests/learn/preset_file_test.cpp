@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+#include <vector>
+
 #include "auvnet/geometry/dataset_preset.h"
 #include "auvnet/geometry/prior.h"
 #include "auvnet/learn/error.h"
@@ -97,4 +100,24 @@ TEST(PresetFile, EveryShippedPresetLoadsAndFitsItsPrior) {
   const learn::LearnPreset cars = learn::load_learn_preset("cpu-cars");
   EXPECT_EQ(cars.prior, "cars-sides");
   EXPECT_EQ(cars.model.charts(), 2);
+}
+
+// The tools built in this tree read the source tree's presets (an installed library reads those of
+// its prefix instead: tests/consumer); $AUVNET_CONFIG_DIR goes before both.
+TEST(PresetFile, BuildTreeSearchesTheSourceTreeAndTheEnvironmentFirst) {
+  const fs::path source = fs::weakly_canonical(AUVNET_SOURCE_CONFIG_DIR);
+  if (std::getenv("AUVNET_CONFIG_DIR") != nullptr) GTEST_SKIP() << "AUVNET_CONFIG_DIR is set";
+  const std::vector<fs::path> folders = auvnet::geometry::preset_search_path();
+  ASSERT_FALSE(folders.empty());
+  EXPECT_EQ(fs::weakly_canonical(folders.front()), source);
+  EXPECT_EQ(fs::weakly_canonical(learn::load_learn_preset("cpu-cars").file).parent_path(), source);
+
+  const fs::path own = fs::temp_directory_path() / "auvnet_preset_search_test";
+  fs::create_directories(own);
+  fs::copy_file(source / "cpu-cars.toml", own / "cpu-cars.toml", fs::copy_options::overwrite_existing);
+  setenv("AUVNET_CONFIG_DIR", own.c_str(), 1);
+  const fs::path found = learn::load_learn_preset("cpu-cars").file;
+  unsetenv("AUVNET_CONFIG_DIR");
+  fs::remove_all(own);
+  EXPECT_EQ(found, own / "cpu-cars.toml");
 }

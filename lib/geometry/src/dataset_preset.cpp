@@ -6,6 +6,7 @@
 
 #include "auvnet/geometry/error.h"
 #include "auvnet/geometry/prior.h"
+#include "library_folder.h"
 
 namespace fs = std::filesystem;
 
@@ -14,8 +15,14 @@ namespace auvnet::geometry {
 std::vector<fs::path> preset_search_path() {
   std::vector<fs::path> folders;
   if (const char* env = std::getenv("AUVNET_CONFIG_DIR")) folders.emplace_back(env);
-  folders.emplace_back(AUVNET_SOURCE_CONFIG_DIR);
-  folders.emplace_back(AUVNET_INSTALL_CONFIG_DIR);
+  if (running_from_build_tree()) {
+    folders.emplace_back(AUVNET_SOURCE_CONFIG_DIR);
+  } else if (const fs::path lib = library_folder(); !lib.empty()) {
+    // The install beside this library first (a moved prefix included), then the configured one.
+    folders.push_back((lib / AUVNET_CONFIG_DIR_FROM_LIBRARY).lexically_normal());
+  }
+  const fs::path installed(AUVNET_INSTALL_CONFIG_DIR);
+  if (std::find(folders.begin(), folders.end(), installed) == folders.end()) folders.push_back(installed);
   return folders;
 }
 

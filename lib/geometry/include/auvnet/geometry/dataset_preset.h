@@ -18,8 +18,9 @@ struct DatasetPreset {
   std::string prior;           // key `prior`, a name of prior_table(); empty for none
 };
 
-// Folders searched for NAME.toml, in order: $AUVNET_CONFIG_DIR, the source tree's data/configs,
-// the installed share/auvnet/configs.
+// Folders searched for NAME.toml, in order: $AUVNET_CONFIG_DIR; then, for the library in the build
+// tree, the source tree's data/configs, and for an installed library the share/auvnet/configs of
+// its own prefix (never the source tree); last the configured install's share/auvnet/configs.
 std::vector<std::filesystem::path> preset_search_path();
 
 // The file of a preset given by name (searched as above) or by path (anything ending in .toml).
