@@ -14,7 +14,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// The bundled sample: the first photograph of each of the 40 ORL subjects (data/samples/faces-orl).
+// The bundled ORL database: ten photographs of each of 40 subjects (data/samples/faces-orl).
 const fs::path kFaces = fs::path(AUVNET_SAMPLE_DATA_DIR) / "faces-orl";
 
 align2d::FaceSetOptions few(double jitter) {
@@ -37,12 +37,15 @@ float sample(const torch::Tensor& image, const cv::Point2d& p) {
 
 TEST(Align2dFaces, ListsTheOrlFilesInNumericOrder) {
   const std::vector<fs::path> files = align2d::face_files(kFaces);
-  ASSERT_EQ(files.size(), 40u);
+  ASSERT_EQ(files.size(), 400u);
   EXPECT_EQ(files[0].parent_path().filename(), "s1");
   EXPECT_EQ(files[0].filename(), "1.pgm");
-  // Numeric, not lexical: s2 follows s1 (lexically s10 would), s10 comes tenth.
-  EXPECT_EQ(files[1].parent_path().filename(), "s2");
-  EXPECT_EQ(files[9].parent_path().filename(), "s10");
+  // Numeric, not lexical: 2.pgm follows 1.pgm (lexically 10.pgm would), s2 follows s1 (lexically
+  // s10 would), s10 comes tenth.
+  EXPECT_EQ(files[1].filename(), "2.pgm");
+  EXPECT_EQ(files[9].filename(), "10.pgm");
+  EXPECT_EQ(files[10].parent_path().filename(), "s2");
+  EXPECT_EQ(files[90].parent_path().filename(), "s10");
   EXPECT_THROW(align2d::face_files(kFaces / "no-such-folder"), auvnet::learn::LearnError);
 }
 
@@ -51,7 +54,7 @@ TEST(Align2dFaces, EachImageShowsTheCanvasThroughItsOwnKeptWarp) {
   ASSERT_EQ(warped.images.sizes(), (std::vector<int64_t>{12, 1, 128, 128}));
   EXPECT_GE(warped.images.min().item<float>(), 0);
   EXPECT_LE(warped.images.max().item<float>(), 1);
-  EXPECT_EQ(warped.names[11], "s12/1");
+  EXPECT_EQ(warped.names[11], "s2/2");
   // Image i at H_i(c) shows what the unwarped canvas shows at c.
   double error = 0;
   int count = 0;
