@@ -20,9 +20,11 @@ PACKAGES=(
   libtorch-dev libopenblas0-openmp libdnnl-dev
   # tests: GoogleTest, and h5py to check that the reference PyTorch code can read our files
   libgtest-dev python3-h5py python3-numpy
-  # tests: Khronos's glTF validator (npm, below) checks every GLB the tools write
-  nodejs npm
 )
+# Khronos's glTF validator (npm, below) checks every GLB the tools write. The machine image ships
+# its own Node.js and npm, which conflict with Debian's npm package: take Debian's only where
+# there is none.
+command -v npm >/dev/null || PACKAGES+=(nodejs npm)
 
 SUDO=""
 if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
