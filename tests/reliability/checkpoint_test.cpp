@@ -7,6 +7,7 @@
 #include <csignal>
 #include <fstream>
 
+#include "message_of.h"
 #include "auvnet/learn/error.h"
 #include "auvnet/learn/trainer.h"
 #include "synthetic_shapes.h"
@@ -14,6 +15,8 @@
 
 namespace learn = auvnet::learn;
 namespace fs = std::filesystem;
+
+using auvnet::test::message_of;
 
 namespace {
 
@@ -29,15 +32,6 @@ learn::Trainer small_trainer() {
   options.seed = 5;
   return learn::Trainer(auvnet::test::tiny_model(16), options, {{{1, {1, 0.5, 10, 10, 1}, -1}}},
                         {auvnet::test::ellipsoid("round", 600, {0.45f, 0.3f, 0.4f}, 16, 1)}, torch::kCPU);
-}
-
-std::string message_of(const std::function<void()>& action) {
-  try {
-    action();
-  } catch (const learn::LearnError& e) {
-    return e.what();
-  }
-  return "";
 }
 
 std::vector<torch::Tensor> copies(const std::vector<torch::Tensor>& parameters) {
@@ -72,10 +66,10 @@ TEST(Checksums, ACheckpointWithOverwrittenTensorBytesIsRefused) {
   EXPECT_NO_THROW(unchecked.load_from(file.string()));
   // ... the trainer and the model loader refuse it, naming the file and the member.
   learn::Trainer other = small_trainer();
-  const std::string message = message_of([&] { other.load(file); });
+  const std::string message = message_of<learn::LearnError>([&] { other.load(file); });
   EXPECT_NE(message.find("damaged.pt"), std::string::npos) << message;
   EXPECT_NE(message.find("fails its CRC-32 checksum"), std::string::npos) << message;
-  EXPECT_NE(message_of([&] { learn::load_model_parameters(other.model(), file, torch::kCPU); }).find("CRC-32"),
+  EXPECT_NE(message_of<learn::LearnError>([&] { learn::load_model_parameters(other.model(), file, torch::kCPU); }).find("CRC-32"),
             std::string::npos);
   fs::remove_all(file.parent_path());
 }
@@ -85,7 +79,7 @@ TEST(Checksums, ATruncatedCheckpointIsRefused) {
   small_trainer().save(file);
   fs::resize_file(file, fs::file_size(file) - 100);
   learn::Trainer other = small_trainer();
-  EXPECT_NE(message_of([&] { other.load(file); }).find("damaged checkpoint"), std::string::npos);
+  EXPECT_NE(message_of<learn::LearnError>([&] { other.load(file); }).find("damaged checkpoint"), std::string::npos);
   fs::remove_all(file.parent_path());
 }
 
@@ -95,7 +89,7 @@ TEST(NanLoss, TheStepThrowsBeforeTheWeightsChange) {
   poisoned.colors = poisoned.colors.clone();
   poisoned.colors.fill_(std::numeric_limits<float>::quiet_NaN());  // whichever points the batch draws
   const auto before = copies(trainer.model()->parameters());
-  const std::string message = message_of([&] { trainer.step(poisoned, {1, 0.5, 10, 10, 1}, 1); });
+  const std::string message = message_of<learn::LearnError>([&] { trainer.step(poisoned, {1, 0.5, 10, 10, 1}, 1); });
   EXPECT_NE(message.find("the loss is not a finite number"), std::string::npos) << message;
   EXPECT_NE(message.find("color nan"), std::string::npos) << message;
   const auto after = trainer.model()->parameters();
@@ -112,7 +106,7 @@ TEST(FullDisk, ACheckpointThatCannotBeWrittenThrowsAndLeavesNoFile) {
   rlimit small = previous;
   small.rlim_cur = 4096;
   ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &small), 0);
-  const std::string message = message_of([&] { trainer.save(file); });
+  const std::string message = message_of<learn::LearnError>([&] { trainer.save(file); });
   ::setrlimit(RLIMIT_FSIZE, &previous);
   EXPECT_NE(message.find("cannot write the checkpoint"), std::string::npos) << message;
   size_t left = 0;

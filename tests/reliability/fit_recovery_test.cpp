@@ -7,6 +7,7 @@
 
 #include <fstream>
 
+#include "message_of.h"
 #include "auvnet/geometry/dataset.h"
 #include "auvnet/learn/error.h"
 #include "auvnet/learn/io/fit.h"
@@ -19,16 +20,9 @@ namespace fs = std::filesystem;
 using auvnet::test::read_file;
 using auvnet::test::write_file;
 
-namespace {
+using auvnet::test::message_of;
 
-std::string message_of(const std::function<void()>& action) {
-  try {
-    action();
-  } catch (const learn::LearnError& e) {
-    return e.what();
-  }
-  return "";
-}
+namespace {
 
 learn::FitOptions new_run(const auvnet::test::ScratchDir& dir) {
   learn::FitOptions options;
@@ -85,7 +79,7 @@ TEST(FitRecovery, ADamagedLogLineBeforeTheLastIsRefusedNamingTheFile) {
   const fs::path log = options.run / "losses.jsonl";
   const std::string complete = read_file(log);
   write_file(log, "{\"epoch\": \n" + complete);
-  const std::string message = message_of([&] { learn::fit(resume_of(options), {}); });
+  const std::string message = message_of<learn::LearnError>([&] { learn::fit(resume_of(options), {}); });
   EXPECT_NE(message.find("losses.jsonl: line 1"), std::string::npos) << message;
   EXPECT_EQ(read_file(log), "{\"epoch\": \n" + complete);  // left for the user to look at
 }
@@ -99,7 +93,7 @@ TEST(FitRecovery, ASecondProcessOnTheSameRunFolderIsRefused) {
   const int other = ::open((options.run / ".lock").c_str(), O_RDWR | O_CREAT, 0644);
   ASSERT_GE(other, 0);
   ASSERT_EQ(::flock(other, LOCK_EX | LOCK_NB), 0);
-  const std::string message = message_of([&] { learn::fit(options, {}); });
+  const std::string message = message_of<learn::LearnError>([&] { learn::fit(options, {}); });
   EXPECT_NE(message.find("another process is training in this run folder"), std::string::npos) << message;
   EXPECT_FALSE(fs::exists(options.run / "run.json"));
   ::close(other);  // the other process ends: the folder is free again
@@ -130,7 +124,7 @@ TEST(FitRecovery, ALossThatTurnsNanStopsTheFitAndKeepsTheLastCheckpoint) {
     record.cloud.points *= 1e20f;
     auvnet::geometry::write_shape(options.dataset / entry.file, record);
   }
-  const std::string message = message_of([&] { learn::fit(resume_of(options), {}); });
+  const std::string message = message_of<learn::LearnError>([&] { learn::fit(resume_of(options), {}); });
   EXPECT_NE(message.find("the loss is not a finite number"), std::string::npos) << message;
   EXPECT_EQ(read_file(learn::checkpoint_file(options.run)), checkpoint);
 }
@@ -140,12 +134,12 @@ TEST(PresetIntegers, ValuesThatWouldWrapAreRefused) {
   std::string preset = auvnet::test::kTinyPreset;
   preset.replace(preset.find("epochs = 1"), 10, "epochs = 4294967297");
   write_file(dir / "wraps.toml", preset);
-  const std::string message = message_of([&] { learn::load_learn_preset((dir / "wraps.toml").string()); });
+  const std::string message = message_of<learn::LearnError>([&] { learn::load_learn_preset((dir / "wraps.toml").string()); });
   EXPECT_NE(message.find("'epochs' must be at most 2147483647"), std::string::npos) << message;
 
   preset = auvnet::test::kTinyPreset;
   preset.replace(preset.find("encoder_channels = [4, 8]"), 25, "encoder_channels = [4, 8589934600]");
   write_file(dir / "wraps.toml", preset);
-  EXPECT_NE(message_of([&] { learn::load_learn_preset((dir / "wraps.toml").string()); }).find("encoder_channels"),
+  EXPECT_NE(message_of<learn::LearnError>([&] { learn::load_learn_preset((dir / "wraps.toml").string()); }).find("encoder_channels"),
             std::string::npos);
 }

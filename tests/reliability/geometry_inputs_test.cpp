@@ -7,6 +7,7 @@
 #include <cmath>
 #include <fstream>
 
+#include "message_of.h"
 #include "auvnet/geometry/atomic_file.h"
 #include "auvnet/geometry/dataset.h"
 #include "auvnet/geometry/error.h"
@@ -20,6 +21,8 @@ namespace fs = std::filesystem;
 using auvnet::test::ScratchDir;
 using auvnet::test::write_file;
 
+using auvnet::test::message_of;
+
 namespace {
 
 constexpr const char* kSquare =
@@ -32,15 +35,6 @@ long dead_pid() {
   if (child == 0) ::_exit(0);
   ::waitpid(child, nullptr, 0);
   return child;
-}
-
-std::string error_of(const std::function<void()>& action) {
-  try {
-    action();
-  } catch (const geo::GeometryError& e) {
-    return e.what();
-  }
-  return "";
 }
 
 geo::PreprocessSettings small_settings() {
@@ -64,7 +58,7 @@ TEST(ObjText, AFileCutInsideItsLastFaceIsRefused) {
   // Cut after "4/" (an index gone) and after "3/3 " (a corner gone): Assimp reads both.
   for (size_t keep : {whole.size() - 1, whole.size() - 4}) {
     write_file(dir / "cut.obj", whole.substr(0, keep));
-    const std::string message = error_of([&] { geo::load_mesh(dir / "cut.obj"); });
+    const std::string message = message_of<geo::GeometryError>([&] { geo::load_mesh(dir / "cut.obj"); });
     EXPECT_NE(message.find("ends inside a face"), std::string::npos) << "cut at " << keep << ": '" << message << "'";
     EXPECT_NE(message.find("cut.obj"), std::string::npos);
   }
@@ -74,7 +68,7 @@ TEST(ObjText, NanAndInfiniteCoordinatesAreRefusedWithTheirLine) {
   ScratchDir dir;
   for (const std::string bad : {"vt nan nan", "v inf 0 0", "vn 0 -nan 1"}) {
     write_file(dir / "bad.obj", std::string(kSquare) + "\n" + bad + "\n");
-    const std::string message = error_of([&] { geo::load_mesh(dir / "bad.obj"); });
+    const std::string message = message_of<geo::GeometryError>([&] { geo::load_mesh(dir / "bad.obj"); });
     EXPECT_NE(message.find("line 11"), std::string::npos) << bad << ": '" << message << "'";
   }
 }
@@ -106,7 +100,7 @@ TEST(PlyHeader, CountsThatTheFileCannotHoldAreRefusedAtOnce) {
   write_file(dir / "good.ply", good);
   EXPECT_EQ(geo::load_mesh(dir / "good.ply").F.rows(), 1);
   write_file(dir / "hostile.ply", hostile);
-  const std::string message = error_of([&] { geo::load_mesh(dir / "hostile.ply"); });  // Assimp alone: minutes
+  const std::string message = message_of<geo::GeometryError>([&] { geo::load_mesh(dir / "hostile.ply"); });  // Assimp alone: minutes
   EXPECT_NE(message.find("declares 100000000 face elements"), std::string::npos) << message;
 }
 
@@ -114,8 +108,8 @@ TEST(MeshCheck, NanTextureCoordinatesAndNormalsAreNeverWritten) {
   ScratchDir dir;
   geo::Mesh mesh = auvnet::test::checker_quad(2, 4);
   mesh.UV(0, 1) = std::nan("");
-  EXPECT_NE(error_of([&] { geo::write_obj(dir / "a.obj", mesh); }).find("texture coordinates are NaN"), std::string::npos);
-  EXPECT_NE(error_of([&] { geo::write_glb(dir / "a.glb", mesh); }).find("texture coordinates are NaN"), std::string::npos);
+  EXPECT_NE(message_of<geo::GeometryError>([&] { geo::write_obj(dir / "a.obj", mesh); }).find("texture coordinates are NaN"), std::string::npos);
+  EXPECT_NE(message_of<geo::GeometryError>([&] { geo::write_glb(dir / "a.glb", mesh); }).find("texture coordinates are NaN"), std::string::npos);
   EXPECT_FALSE(fs::exists(dir / "a.obj"));
   EXPECT_FALSE(fs::exists(dir / "a.glb"));
 }
@@ -130,17 +124,17 @@ TEST(ShapeFile, NanValuesAndIndicesOutsideTheCloudAreRefusedOnRead) {
   geo::ShapeRecord nan_points = good;
   nan_points.cloud.points(7, 1) = std::nanf("");
   geo::write_shape(dir / "nan.hdf5", nan_points);
-  EXPECT_NE(error_of([&] { geo::read_shape(dir / "nan.hdf5"); }).find("'vertices' holds NaN"), std::string::npos);
+  EXPECT_NE(message_of<geo::GeometryError>([&] { geo::read_shape(dir / "nan.hdf5"); }).find("'vertices' holds NaN"), std::string::npos);
 
   geo::ShapeRecord inf_voxels = good;
   inf_voxels.voxels.values[3] = INFINITY;
   geo::write_shape(dir / "inf.hdf5", inf_voxels);
-  EXPECT_NE(error_of([&] { geo::read_shape(dir / "inf.hdf5"); }).find("'voxel_color' holds NaN"), std::string::npos);
+  EXPECT_NE(message_of<geo::GeometryError>([&] { geo::read_shape(dir / "inf.hdf5"); }).find("'voxel_color' holds NaN"), std::string::npos);
 
   geo::ShapeRecord far = good;
   far.neighbours.indices(0, 0) = static_cast<int>(good.cloud.size()) + 5;
   geo::write_shape(dir / "far.hdf5", far);
-  EXPECT_NE(error_of([&] { geo::read_shape(dir / "far.hdf5"); }).find("'neighbours' holds point indices"),
+  EXPECT_NE(message_of<geo::GeometryError>([&] { geo::read_shape(dir / "far.hdf5"); }).find("'neighbours' holds point indices"),
             std::string::npos);
 }
 
@@ -182,13 +176,13 @@ TEST(PreprocessBatch, SettingsThatWouldBeSilentlyWrongAreRefused) {
   auvnet::test::write_plain_obj(dir / "in/box.obj", auvnet::test::box({0, 0, 0}, {2, 1, 1}));
   const auto shapes = geo::find_shapes(dir / "in");
   for (int jobs : {0, -3}) {
-    EXPECT_NE(error_of([&] { geo::preprocess_batch(shapes, dir / "data", small_settings(), jobs, {}); })
+    EXPECT_NE(message_of<geo::GeometryError>([&] { geo::preprocess_batch(shapes, dir / "data", small_settings(), jobs, {}); })
                   .find("job count"),
               std::string::npos);
   }
   geo::PreprocessSettings none = small_settings();
   none.neighbours_per_point = 0;  // the smoothness loss would be 0 whatever the map
-  EXPECT_NE(error_of([&] { geo::preprocess_batch(shapes, dir / "data", none, 1, {}); }).find("neighbours per point"),
+  EXPECT_NE(message_of<geo::GeometryError>([&] { geo::preprocess_batch(shapes, dir / "data", none, 1, {}); }).find("neighbours per point"),
             std::string::npos);
   EXPECT_FALSE(fs::exists(geo::shape_file(dir / "data", "box")));
 }
