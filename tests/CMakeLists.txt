@@ -113,7 +113,7 @@ add_executable(texture_tests
 # learn/: the tiny preset, and learn_io to train the tiny run the new-shape tests fit to.
 target_include_directories(texture_tests PRIVATE geometry learn)
 target_compile_definitions(texture_tests PRIVATE AUVNET_SHARED_DATA_DIR="${AUVNET_SHARED_DATA_DIR}")
-target_link_libraries(texture_tests PRIVATE auvnet::texture auvnet::learn_io auvnet::geometry opencv_core GTest::gtest
+target_link_libraries(texture_tests PRIVATE auvnet::eval auvnet::texture auvnet::learn_io auvnet::geometry opencv_core GTest::gtest
   GTest::gtest_main)
 gtest_discover_tests(texture_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} DISCOVERY_TIMEOUT 60)
 

@@ -3,7 +3,7 @@
 add_executable(reliability_learn_tests checkpoint_test.cpp ${PROJECT_SOURCE_DIR}/tests/learn/synthetic_shapes.cpp)
 # The checksum reader is private to the learner: its header is included from lib/learn/src.
 target_include_directories(reliability_learn_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/learn
-  ${PROJECT_SOURCE_DIR}/lib/learn/src)
+  ${PROJECT_SOURCE_DIR}/tests/geometry ${PROJECT_SOURCE_DIR}/lib/learn/src)
 target_link_libraries(reliability_learn_tests PRIVATE auvnet::learn GTest::gtest GTest::gtest_main)
 gtest_discover_tests(reliability_learn_tests DISCOVERY_TIMEOUT 120)
 

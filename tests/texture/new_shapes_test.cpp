@@ -2,6 +2,8 @@
 // axes of new meshes honoured.
 #include <gtest/gtest.h>
 
+#include "auvnet/eval/error.h"
+#include "auvnet/eval/eval_run.h"
 #include "auvnet/geometry/dataset.h"
 #include "auvnet/geometry/frame.h"
 #include "auvnet/learn/io/fit.h"
@@ -10,25 +12,17 @@
 #include "auvnet/texture/export_run.h"
 #include "auvnet/texture/new_shapes.h"
 #include "auvnet/texture/transfer.h"
+#include "message_of.h"
 #include "test_meshes.h"
 #include "tiny_preset.h"
 
 namespace fs = std::filesystem;
 namespace geo = auvnet::geometry;
 namespace texture = auvnet::texture;
+namespace eval = auvnet::eval;
+using auvnet::test::message_of;
 
 namespace {
-
-// The message of the TextureError that `f` throws ("" when it throws none).
-template <typename F>
-std::string texture_error(F&& f) {
-  try {
-    f();
-  } catch (const texture::TextureError& e) {
-    return e.what();
-  }
-  return "";
-}
 
 // DIR/run: the tiny preset trained on DIR/data (two boxes, "long" and "tall", +y up, +x front).
 fs::path tiny_run(const auvnet::test::ScratchDir& dir) {
@@ -55,7 +49,7 @@ TEST(TransferNames, AnUnexportedNameIsReportedWithTheExportedOnes) {
   auvnet::test::write_file(dir / "not-a-shape/readme.txt", "");
   EXPECT_EQ(texture::exported_shapes(dir.path()), (std::vector<std::string>{"A", "B"}));
   EXPECT_NO_THROW(texture::check_exported(dir.path(), {"B", "A"}, "--texture"));
-  const std::string message = texture_error([&] { texture::check_exported(dir.path(), {"A", "RG"}, "--texture"); });
+  const std::string message = message_of<texture::TextureError>([&] { texture::check_exported(dir.path(), {"A", "RG"}, "--texture"); });
   EXPECT_NE(message.find("--texture shape 'RG'"), std::string::npos) << message;
   EXPECT_NE(message.find("the names there: A, B"), std::string::npos) << message;
   EXPECT_THROW(texture::transfer_grid(dir.path(), {"A"}, {"not-a-shape"}), texture::TextureError);
@@ -70,9 +64,27 @@ TEST(NewShapes, NamesAreCheckedBeforeTheChartFramesAndNewMeshesKeepTheAxesGiven)
   exporting.run = run;
   exporting.out = dir / "export";
   exporting.shapes = {"tall", "wide"};
-  const std::string message = texture_error([&] { texture::export_run(exporting, {}); });
+  std::string message = message_of<texture::TextureError>([&] { texture::export_run(exporting, {}); });
   EXPECT_NE(message.find("shape 'wide'"), std::string::npos) << message;
   EXPECT_NE(message.find("the names there: long, tall"), std::string::npos) << message;
+  EXPECT_FALSE(fs::exists(texture::chart_frames_file(run)));
+
+  // auv-eval's --shapes and --exemplars, against the shapes that have a label file.
+  for (const std::string name : {"long", "tall"}) {
+    auvnet::test::write_file(dir / "labels" / (name + ".json"), R"({"part_names": ["box"], "point_labels": [0]})");
+  }
+  eval::EvalOptions evaluating;
+  evaluating.run = run;
+  evaluating.labels_dir = dir / "labels";
+  evaluating.shapes = {"long", "wide"};
+  message = message_of<eval::EvalError>([&] { eval::evaluate_run(evaluating, {}); });
+  EXPECT_NE(message.find("shape 'wide'"), std::string::npos) << message;
+  EXPECT_NE(message.find("the names there: long, tall"), std::string::npos) << message;
+  evaluating.shapes = {};
+  evaluating.exemplars = {"tall", "RG"};
+  message = message_of<eval::EvalError>([&] { eval::evaluate_run(evaluating, {}); });
+  EXPECT_NE(message.find("exemplar 'RG'"), std::string::npos) << message;
+  EXPECT_NE(message.find("long, tall"), std::string::npos) << message;
   EXPECT_FALSE(fs::exists(texture::chart_frames_file(run)));
 
   // A box written with +z as its front (and +y up): given those axes, its +z lands where the

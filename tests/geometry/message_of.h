@@ -1,6 +1,6 @@
 #pragma once
 // The message of the error of type Error that `action` throws, or "" when it throws none: the
-// reliability tests check what a refusal says, not only that something was thrown. Another
+// tests check what a refusal says, not only that something was thrown. Another
 // exception type escapes, and fails the test.
 #include <functional>
 #include <string>
