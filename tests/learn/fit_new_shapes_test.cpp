@@ -24,13 +24,9 @@ std::vector<torch::Tensor> generator_parameters(const learn::AuvNet& model) {
 
 TEST(FitNewShapes, LeavesTheRunAloneAndKeepsItsTextureBasis) {
   auvnet::test::ScratchDir dir;
-  auvnet::test::write_tiny_run_inputs(dir);
+  const learn::FitOptions run = auvnet::test::write_tiny_run_inputs(dir);
   auvnet::test::write_plain_obj(dir / "new/wide.obj", auvnet::test::box({0, 0, 0}, {2, 1, 3}));
   auvnet::test::preprocess_for_tiny_preset(dir / "new", dir / "new-data");
-  learn::FitOptions run;
-  run.dataset = dir / "data";
-  run.run = dir / "run";
-  run.preset = (dir / "tiny.toml").string();
   ASSERT_EQ(learn::fit(run, {}), learn::FitResult::finished);
   const std::string checkpoint_before = auvnet::test::read_file(learn::checkpoint_file(run.run));
 

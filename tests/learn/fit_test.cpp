@@ -24,12 +24,7 @@ int lines(const fs::path& file) {
 
 TEST(Fit, WritesARunAndResumesIt) {
   auvnet::test::ScratchDir dir;
-  auvnet::test::write_tiny_run_inputs(dir);
-
-  learn::FitOptions options;
-  options.dataset = dir / "data";
-  options.run = dir / "run";
-  options.preset = (dir / "tiny.toml").string();
+  const learn::FitOptions options = auvnet::test::write_tiny_run_inputs(dir);
   int epochs = 0;
   learn::FitCallbacks callbacks;
   callbacks.on_epoch = [&](const learn::EpochReport&) { ++epochs; };

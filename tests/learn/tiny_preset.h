@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "auvnet/geometry/preprocess_batch.h"
+#include "auvnet/learn/io/fit.h"
 #include "test_meshes.h"
 
 namespace auvnet::test {
@@ -43,12 +44,18 @@ inline void preprocess_for_tiny_preset(const std::filesystem::path& meshes, cons
   geometry::preprocess_batch(geometry::find_shapes(meshes), dataset, settings, 1, {});
 }
 
-// DIR/data: two boxes (long, tall) preprocessed; DIR/tiny.toml: the preset.
-inline void write_tiny_run_inputs(const ScratchDir& dir) {
+// DIR/data: two boxes (long, tall) preprocessed; DIR/tiny.toml: the preset. Returns the options of
+// a fit of that preset on that dataset into DIR/run.
+inline learn::FitOptions write_tiny_run_inputs(const ScratchDir& dir) {
   write_plain_obj(dir / "in/long.obj", box({0, 0, 0}, {3, 1, 1}));
   write_plain_obj(dir / "in/tall.obj", box({0, 0, 0}, {2, 1, 2}));
   preprocess_for_tiny_preset(dir / "in", dir / "data");
   write_file(dir / "tiny.toml", kTinyPreset);
+  learn::FitOptions fit;
+  fit.dataset = dir / "data";
+  fit.run = dir / "run";
+  fit.preset = (dir / "tiny.toml").string();
+  return fit;
 }
 
 }  // namespace auvnet::test

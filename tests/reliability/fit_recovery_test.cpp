@@ -24,14 +24,6 @@ using auvnet::test::message_of;
 
 namespace {
 
-learn::FitOptions new_run(const auvnet::test::ScratchDir& dir) {
-  learn::FitOptions options;
-  options.dataset = dir / "data";
-  options.run = dir / "run";
-  options.preset = (dir / "tiny.toml").string();
-  return options;
-}
-
 // Trains the tiny run's first epoch only (a checkpoint every epoch).
 void first_epoch(const learn::FitOptions& options) {
   int epochs = 0;
@@ -48,12 +40,18 @@ learn::FitOptions resume_of(const learn::FitOptions& options) {
   return resume;
 }
 
+// Each test starts from the tiny run's inputs and a fit into DIR/run that has not begun.
+class FitRecovery : public ::testing::Test {
+ protected:
+  void SetUp() override { options = auvnet::test::write_tiny_run_inputs(dir); }
+
+  auvnet::test::ScratchDir dir;
+  learn::FitOptions options;
+};
+
 }  // namespace
 
-TEST(FitRecovery, ATornLastLogLineIsDroppedOnResume) {
-  auvnet::test::ScratchDir dir;
-  auvnet::test::write_tiny_run_inputs(dir);
-  const learn::FitOptions options = new_run(dir);
+TEST_F(FitRecovery, ATornLastLogLineIsDroppedOnResume) {
   first_epoch(options);
   const fs::path log = options.run / "losses.jsonl";
   const std::string complete = read_file(log);
@@ -71,10 +69,7 @@ TEST(FitRecovery, ATornLastLogLineIsDroppedOnResume) {
   }));
 }
 
-TEST(FitRecovery, ADamagedLogLineBeforeTheLastIsRefusedNamingTheFile) {
-  auvnet::test::ScratchDir dir;
-  auvnet::test::write_tiny_run_inputs(dir);
-  const learn::FitOptions options = new_run(dir);
+TEST_F(FitRecovery, ADamagedLogLineBeforeTheLastIsRefusedNamingTheFile) {
   first_epoch(options);
   const fs::path log = options.run / "losses.jsonl";
   const std::string complete = read_file(log);
@@ -84,10 +79,7 @@ TEST(FitRecovery, ADamagedLogLineBeforeTheLastIsRefusedNamingTheFile) {
   EXPECT_EQ(read_file(log), "{\"epoch\": \n" + complete);  // left for the user to look at
 }
 
-TEST(FitRecovery, ASecondProcessOnTheSameRunFolderIsRefused) {
-  auvnet::test::ScratchDir dir;
-  auvnet::test::write_tiny_run_inputs(dir);
-  const learn::FitOptions options = new_run(dir);
+TEST_F(FitRecovery, ASecondProcessOnTheSameRunFolderIsRefused) {
   fs::create_directories(options.run);
   // Another auv-fit holding the folder: its lock, taken through a descriptor of its own.
   const int other = ::open((options.run / ".lock").c_str(), O_RDWR | O_CREAT, 0644);
@@ -101,20 +93,14 @@ TEST(FitRecovery, ASecondProcessOnTheSameRunFolderIsRefused) {
   EXPECT_TRUE(fs::exists(learn::checkpoint_file(options.run)));
 }
 
-TEST(FitRecovery, TheCheckpointsTemporaryFileOfAKilledFitIsRemoved) {
-  auvnet::test::ScratchDir dir;
-  auvnet::test::write_tiny_run_inputs(dir);
-  const learn::FitOptions options = new_run(dir);
+TEST_F(FitRecovery, TheCheckpointsTemporaryFileOfAKilledFitIsRemoved) {
   first_epoch(options);
   write_file(options.run / ".checkpoint.pt.tmp", "7 MB of a checkpoint, once");
   EXPECT_EQ(learn::fit(resume_of(options), {}), learn::FitResult::finished);
   EXPECT_FALSE(fs::exists(options.run / ".checkpoint.pt.tmp"));
 }
 
-TEST(FitRecovery, ALossThatTurnsNanStopsTheFitAndKeepsTheLastCheckpoint) {
-  auvnet::test::ScratchDir dir;
-  auvnet::test::write_tiny_run_inputs(dir);
-  const learn::FitOptions options = new_run(dir);
+TEST_F(FitRecovery, ALossThatTurnsNanStopsTheFitAndKeepsTheLastCheckpoint) {
   first_epoch(options);
   const std::string checkpoint = read_file(learn::checkpoint_file(options.run));
   // Points far out (finite, so the dataset reader takes them): the squared distances overflow and

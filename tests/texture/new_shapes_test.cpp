@@ -26,11 +26,7 @@ namespace {
 
 // DIR/run: the tiny preset trained on DIR/data (two boxes, "long" and "tall", +y up, +x front).
 fs::path tiny_run(const auvnet::test::ScratchDir& dir) {
-  auvnet::test::write_tiny_run_inputs(dir);
-  auvnet::learn::FitOptions run;
-  run.dataset = dir / "data";
-  run.run = dir / "run";
-  run.preset = (dir / "tiny.toml").string();
+  const auvnet::learn::FitOptions run = auvnet::test::write_tiny_run_inputs(dir);
   if (auvnet::learn::fit(run, {}) != auvnet::learn::FitResult::finished) throw std::runtime_error("tiny run failed");
   return run.run;
 }
