@@ -20,6 +20,9 @@ PACKAGES=(
   libtorch-dev libopenblas0-openmp libdnnl-dev
   # tests: GoogleTest, and h5py to check that the reference PyTorch code can read our files
   libgtest-dev python3-h5py python3-numpy
+  # fuzzing (fuzz/, issue 21): libFuzzer, AddressSanitizer and UBSan come with clang-16's runtime
+  # (Debian's default clang is 14)
+  clang-16 libclang-rt-16-dev
 )
 # Khronos's glTF validator (npm, below) checks every GLB the tools write. The machine image ships
 # its own Node.js and npm, which conflict with Debian's npm package: take Debian's only where
