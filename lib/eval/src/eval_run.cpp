@@ -252,7 +252,7 @@ std::string report_markdown(const EvalReport& report) {
   return md;
 }
 
-void write_report_json(const fs::path& file, const EvalReport& report) {
+std::string report_json(const EvalReport& report) {
   // NaN (a part no shape has) is written as null.
   const auto number = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
   const auto numbers = [&](const std::vector<double>& values) {
@@ -281,8 +281,12 @@ void write_report_json(const fs::path& file, const EvalReport& report) {
                               {"overlap", q.overlap}, {"overlap_per_chart", numbers(q.overlap_per_chart)},
                               {"utilisation_per_chart", numbers(q.utilisation_per_chart)}});
   }
+  return json.dump(2) + "\n";
+}
+
+void write_report_json(const fs::path& file, const EvalReport& report) {
   try {
-    geometry::write_text_atomically(file, json.dump(2) + "\n");
+    geometry::write_text_atomically(file, report_json(report));
   } catch (const std::exception& e) {
     throw EvalError(e.what());
   }

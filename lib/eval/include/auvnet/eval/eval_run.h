@@ -54,7 +54,9 @@ EvalReport evaluate_run(const EvalOptions& options, const EvalCallbacks& callbac
 // every method of kMethods side by side; UV quality summarised over shapes and per shape.
 std::string report_markdown(const EvalReport& report);
 
-// The whole report (every per-shape and per-exemplar figure) as JSON.
+// The whole report (every per-shape and per-exemplar figure) as JSON text (NaN as null), and the
+// same written to `file` (auv-eval --json).
+std::string report_json(const EvalReport& report);
 void write_report_json(const std::filesystem::path& file, const EvalReport& report);
 
 }  // namespace auvnet::eval
