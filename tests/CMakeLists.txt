@@ -48,6 +48,7 @@ add_executable(geometry_tests
   geometry/untangle_test.cpp
   geometry/uv_cuts_test.cpp
   geometry/voxelize_test.cpp
+  geometry/wheel_arches_test.cpp
 )
 # src/: the tests of internal helpers (the chair seat height) include their private headers.
 target_include_directories(geometry_tests PRIVATE geometry ${PROJECT_SOURCE_DIR}/lib/geometry/src)
@@ -107,7 +108,9 @@ add_executable(texture_tests
   texture/export_test.cpp
   texture/fold_free_test.cpp
   texture/new_shapes_test.cpp
+  texture/render_test.cpp
   texture/seams_test.cpp
+  texture/transfer_test.cpp
   geometry/test_meshes.cpp
 )
 # learn/: the tiny preset, and learn_io to train the tiny run the new-shape tests fit to.

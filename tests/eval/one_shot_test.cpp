@@ -67,6 +67,122 @@ TEST(OneShot, EveryMethodReadsItsOwnMapOfTheSamePoints) {
   EXPECT_GE(sheet.cols, 3 * 60);
 }
 
+// A shape of a few hand-placed points: one row per point of its 3D position (x only), truth,
+// learned chart and texture coordinate, prior chart and prior UV (in the raw frame of
+// hand_counted_frame: texture (t + 1) / 2).
+struct HandPoint {
+  double x;
+  int truth;
+  int learned_chart;
+  Eigen::Vector2d learned_tex;
+  int prior_chart;
+  Eigen::Vector2d prior_tex;  // where it lands in the prior's texture
+};
+
+ShapeEval hand_made_shape(const std::string& name, const std::vector<HandPoint>& rows) {
+  ShapeEval shape;
+  shape.name = name;
+  shape.part_names = {"below", "above"};
+  const auto n = static_cast<Eigen::Index>(rows.size());
+  shape.points = Eigen::MatrixXd::Zero(n, 3);
+  shape.truth.resize(n);
+  shape.learned_chart.resize(n);
+  shape.prior_chart.resize(n);
+  shape.learned_tex.resize(n, 2);
+  shape.prior_uv.resize(n, 2);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const HandPoint& row = rows[static_cast<size_t>(i)];
+    shape.points(i, 0) = row.x;
+    shape.truth[i] = row.truth;
+    shape.learned_chart[i] = row.learned_chart;
+    shape.learned_tex.row(i) = row.learned_tex.transpose();
+    shape.prior_chart[i] = row.prior_chart;
+    shape.prior_uv.row(i) = (2.0 * row.prior_tex.array() - 1.0).matrix().transpose();
+  }
+  return shape;
+}
+
+// Both charts' prior frame: raw UV [-1, 1]^2 onto texture [0, 1]^2.
+texture::ChartFrames hand_counted_frame() {
+  texture::ChartFrames frame;
+  frame.lo.assign(2, Eigen::Vector2d::Constant(-1));
+  frame.hi.assign(2, Eigen::Vector2d::Constant(1));
+  return frame;
+}
+
+// Every method's IoU on points placed by hand, counted by hand (two parts, two charts, label
+// images of 16 texels; no point lies near a face border or a texel-centre diagonal).
+//
+// The exemplar is the unit square (checker_quad: face 0 below the diagonal v = u, part "below" = 0;
+// face 1 above it, part 1). Its learned map is the identity in chart 0, so its learned label image
+// reads 0 where v < u and 1 where v > u; chart 1 has no face, so reads -1. Its prior map mirrors u
+// (texture (1 - x, y)) in prior chart 1: the prior label image reads 0 where u + v < 1, 1 where
+// u + v > 1; prior chart 0 reads -1. Its four points (x; truth; learned texture coordinate, all
+// chart 0): e0 (0; 0; .5 .4), e1 (1; 0; .9 .1), e2 (2; 1; .1 .9), e3 (4; 1; .3 .95).
+//
+// The target's four points, truth 0 0 1 1, and what each method gives them:
+//   t  x    learned (chart, tex)  prior tex (chart 1)  learned  learned-uv     prior  nearest  nearest-box
+//   t0 2    0  .8  .2             .1 .3                 0       0 (e1 .14)     0      1 (e2)   0 (0 -> e0)
+//   t1 2.4  1  .7  .1             .9 .7                 -1      0 (e1 .2, *)   1      1 (e2)   0 (.067 -> e0)
+//   t2 6    0  .45 .55            .2 .4                 1       0 (e0 .16)     0      1 (e3)   1 (.667 -> e2)
+//   t3 8    0  .2  .8             .8 .9                 1       1 (e2 .14)     1      1 (e3)   1 (1 -> e3)
+// (*: the exemplar has no point in chart 1, so the nearest over all charts. nearest-box: x scaled
+// to the unit box, the exemplar's 0 .25 .5 1, the target's 0 .067 .667 1.)
+// IoU per part = |truth and predicted| / |truth or predicted|:
+//   learned     [0 -1 1 1]  part 0: 1/2  part 1: 2/2  mean 3/4
+//   learned-uv  [0 0 0 1]   part 0: 2/3  part 1: 1/2  mean 7/12
+//   prior       [0 1 0 1]   part 0: 1/3  part 1: 1/3  mean 1/3
+//   nearest     [1 1 1 1]   part 0: 0/2  part 1: 2/4  mean 1/4
+//   nearest-box [0 0 1 1]   part 0: 1    part 1: 1    mean 1
+// (the prior points read through the learned image would give [1 0 1 1], 7/12: the prior must
+// read its own images.) A third shape has one labelled point p0 (x 0; learned chart 0 .8 .2;
+// prior .1 .3), which every method gives part 0, and one unlabelled point (x 4; .2 .8; .8 .9) that
+// every method gives part 1: it must be left out, so part 1 is absent (NaN), the shape's mean 1,
+// and each method's mean is (target + 1) / 2, its part 0 mean (target's + 1) / 2, its part 1 mean
+// the target's alone.
+TEST(OneShot, EveryMethodsIouOnHandPlacedPointsIsTheHandCountedOne) {
+  using V2 = Eigen::Vector2d;
+  ShapeEval exemplar = hand_made_shape("exemplar", {{0, 0, 0, V2(.5, .4), 1, V2(.5, .5)},
+                                                    {1, 0, 0, V2(.9, .1), 1, V2(.5, .5)},
+                                                    {2, 1, 0, V2(.1, .9), 1, V2(.5, .5)},
+                                                    {4, 1, 0, V2(.3, .95), 1, V2(.5, .5)}});
+  exemplar.aligned.mesh = test::checker_quad(1, 1);
+  exemplar.aligned.mesh.FM = Eigen::Vector2i::Zero();
+  exemplar.face_labels = Eigen::Vector2i(0, 1);
+  exemplar.prior_face_chart = Eigen::Vector2i(1, 1);
+  const Eigen::MatrixXd& V = exemplar.aligned.mesh.V;
+  exemplar.prior_vertex_uv.resize(V.rows(), 2);
+  for (Eigen::Index v = 0; v < V.rows(); ++v) exemplar.prior_vertex_uv.row(v) << 2 * (1 - V(v, 0)) - 1, 2 * V(v, 1) - 1;
+  const std::vector<ShapeEval> shapes{
+      hand_made_shape("target", {{2, 0, 0, V2(.8, .2), 1, V2(.1, .3)},
+                                 {2.4, 0, 1, V2(.7, .1), 1, V2(.9, .7)},
+                                 {6, 1, 0, V2(.45, .55), 1, V2(.2, .4)},
+                                 {8, 1, 0, V2(.2, .8), 1, V2(.8, .9)}}),
+      exemplar,
+      hand_made_shape("part-0-only", {{0, 0, 0, V2(.8, .2), 1, V2(.1, .3)}, {4, -1, 0, V2(.2, .8), 1, V2(.8, .9)}})};
+
+  const ExemplarScores scores = score_exemplar(shapes, 1, 2, hand_counted_frame(), 16);
+  EXPECT_EQ(scores.exemplar, "exemplar");
+  // kMethods order: learned, learned-uv, prior, nearest, nearest-box.
+  const std::vector<double> target{3.0 / 4, 7.0 / 12, 1.0 / 3, 1.0 / 4, 1.0};
+  const std::vector<double> target_part0{1.0 / 2, 2.0 / 3, 1.0 / 3, 0.0, 1.0};
+  const std::vector<double> target_part1{1.0, 1.0 / 2, 1.0 / 3, 1.0 / 2, 1.0};
+  ASSERT_EQ(scores.shape_mean.size(), target.size());
+  for (size_t m = 0; m < target.size(); ++m) {
+    const std::string name = method_name(kMethods[m]);
+    ASSERT_EQ(scores.shape_mean[m].size(), 2u) << name;
+    EXPECT_NEAR(scores.shape_mean[m][0], target[m], 1e-12) << name;
+    EXPECT_NEAR(scores.shape_mean[m][1], 1.0, 1e-12) << name;
+    EXPECT_NEAR(scores.mean[m], (target[m] + 1) / 2, 1e-12) << name;
+    ASSERT_EQ(scores.part_mean[m].size(), 2u) << name;
+    EXPECT_NEAR(scores.part_mean[m][0], (target_part0[m] + 1) / 2, 1e-12) << name;
+    EXPECT_NEAR(scores.part_mean[m][1], target_part1[m], 1e-12) << name;
+  }
+  // The charts no exemplar face is in carry no label.
+  EXPECT_EQ(scores.labels.learned.at(1, V2(.5, .5)), -1);
+  EXPECT_EQ(scores.labels.prior.at(0, V2(.5, .5)), -1);
+}
+
 TEST(PointView, DrawsTheNearerPointInFrontAndFitsThePointsIntoTheImage) {
   Eigen::MatrixXd points(3, 3);
   points << 0, 0, 0, 0, 1, 0, 1, 0, 1;  // the first two at one place seen from the top
