@@ -176,7 +176,8 @@ TEST(PriorVdriftCars, GameCarSurfaces) {
 
 const std::vector<std::string> kNames = {
     "triplegangers-heads", "renderpeople-bodies", "turbosquid-animals", "turbosquid-cars",
-    "shapenet-cars",       "shapenet-chairs",     "vdrift-cars",         "cars-sides"};
+    "shapenet-cars",       "shapenet-chairs",     "vdrift-cars",         "cars-sides",
+    "cars-wheels"};
 
 TEST(PriorRegistry, TableHoldsEveryDatasetInAFixedOrder) {
   std::vector<std::string> names;
