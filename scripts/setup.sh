@@ -20,6 +20,8 @@ PACKAGES=(
   libtorch-dev libopenblas0-openmp libdnnl-dev
   # tests: GoogleTest, and h5py to check that the reference PyTorch code can read our files
   libgtest-dev python3-h5py python3-numpy
+  # the Python package (bindings/python): pybind11 and the headers of Debian's python3
+  pybind11-dev python3-dev
   # fuzzing (fuzz/, issue 21): libFuzzer, AddressSanitizer and UBSan come with clang-16's runtime
   # (Debian's default clang is 14)
   clang-16 libclang-rt-16-dev
