@@ -68,3 +68,8 @@ write_basic_package_version_file(${PROJECT_BINARY_DIR}/auvnetConfigVersion.cmake
 install(FILES ${PROJECT_BINARY_DIR}/auvnetConfig.cmake ${PROJECT_BINARY_DIR}/auvnetConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/auvnet)
 add_subdirectory(bench)  # benchmarks (option AUVNET_BUILD_BENCH, default ON, in bench/CMakeLists.txt)
+# The Python package (pybind11; bindings/python/README.md), where pybind11 and Python's headers are found.
+option(AUVNET_BUILD_PYTHON "Build the auvnet Python package where pybind11 is found" ON)
+if(AUVNET_BUILD_PYTHON AND NOT AUVNET_LEARN_ONLY)
+  add_subdirectory(bindings/python)
+endif()

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Runs every shell command of README.md, in the order the README gives them, and fails as soon as
-# one fails, so that the README cannot drift from what the tools do. It runs after the README's
+# Runs every shell command of README.md, in the order the README gives them, then its Python
+# blocks (where the bindings are built), and fails as soon as one fails, so that the README cannot
+# drift from what the tools do. It runs after the README's
 # two set-up commands (scripts/setup.sh, ctest), which it skips, in a scratch folder where
 # build/ and data/ point into this checkout, so the commands' out/ stays out of the way.
 #
@@ -106,6 +107,26 @@ for command in "${commands[@]}"; do
   echo "== command $n done in $((SECONDS - start)) s"
 done
 
+# Then the README's ```python blocks, in order (they read out/run and out/export), where the
+# Python package is built, with the interpreter it was built for.
+if [[ -d $build/bindings/python/auvnet ]]; then
+  python=$(sed -n 's/^Python3_EXECUTABLE:[^=]*=//p' "$build/CMakeCache.txt")
+  mapfile -d '' blocks < <(awk '
+    /^```python[[:space:]]*$/ { inside = 1; block = ""; next }
+    inside && /^```/ { inside = 0; printf "%s%c", block, 0; next }
+    inside { block = block $0 "\n" }' "$root/README.md")
+  for block in "${blocks[@]}"; do
+    n=$((n + 1))
+    echo "== readme python block $n: $(head -c 60 <<<"$block")..."
+    start=$SECONDS
+    if ! (cd "$work" && PYTHONPATH="$build/bindings/python" "${python:-python3}" -c "$block"); then
+      echo "readme_check: README python block $n failed (exit status above)" >&2
+      exit 1
+    fi
+    echo "== block $n done in $((SECONDS - start)) s"
+  done
+fi
+
 # A quick setting whose tool the README no longer runs means this table has drifted from it.
 if ((quick)); then
   for rule in "${QUICK[@]}"; do
@@ -115,4 +136,4 @@ if ((quick)); then
     fi
   done
 fi
-echo "readme_check: all ${#commands[@]} README commands ran"
+echo "readme_check: all $n README commands and Python blocks ran"
