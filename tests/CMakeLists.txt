@@ -105,11 +105,13 @@ gtest_discover_tests(learn_io_tests DISCOVERY_TIMEOUT 120)
 add_executable(texture_tests
   texture/atlas_grid_test.cpp
   texture/chart_texture_test.cpp
+  texture/export_run_test.cpp
   texture/export_test.cpp
   texture/fold_free_test.cpp
   texture/new_shapes_test.cpp
   texture/render_test.cpp
   texture/seams_test.cpp
+  texture/surface_mapper_test.cpp
   texture/transfer_test.cpp
   geometry/test_meshes.cpp
 )
@@ -123,6 +125,7 @@ gtest_discover_tests(texture_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
 # Evaluation: IoU, label transfer (images, nearest points, every one-shot method), UV distortion and
 # overlap with known answers.
 add_executable(eval_tests
+  eval/eval_run_test.cpp
   eval/iou_test.cpp
   eval/labels_test.cpp
   eval/one_shot_test.cpp
@@ -131,9 +134,11 @@ add_executable(eval_tests
   eval/uv_overlap_test.cpp
   geometry/test_meshes.cpp
 )
-target_include_directories(eval_tests PRIVATE geometry)
+# learn/: the tiny preset, and learn_io to train the tiny run that eval_run_test evaluates.
+target_include_directories(eval_tests PRIVATE geometry learn)
 target_compile_definitions(eval_tests PRIVATE AUVNET_SHARED_DATA_DIR="${AUVNET_SHARED_DATA_DIR}")
-target_link_libraries(eval_tests PRIVATE auvnet::eval auvnet::geometry opencv_core GTest::gtest GTest::gtest_main)
+target_link_libraries(eval_tests PRIVATE auvnet::eval auvnet::learn_io auvnet::geometry opencv_core nlohmann_json::nlohmann_json
+  GTest::gtest GTest::gtest_main)
 gtest_discover_tests(eval_tests DISCOVERY_TIMEOUT 60)
 
 # Reliability (issue 21): bad inputs, damaged and interrupted runs, valid output files.

@@ -2,6 +2,7 @@
 // A preset small enough that a whole run on two boxes takes a second or two (two stages of one
 // epoch), and the datasets it expects, for the run-folder tests.
 #include <filesystem>
+#include <stdexcept>
 
 #include "auvnet/geometry/preprocess_batch.h"
 #include "auvnet/learn/io/fit.h"
@@ -56,6 +57,14 @@ inline learn::FitOptions write_tiny_run_inputs(const ScratchDir& dir) {
   fit.run = dir / "run";
   fit.preset = (dir / "tiny.toml").string();
   return fit;
+}
+
+// write_tiny_run_inputs, then the fit (a second or two): returns DIR/run, trained. Throws when
+// the fit does not finish.
+inline std::filesystem::path fit_tiny_run(const ScratchDir& dir) {
+  const learn::FitOptions run = write_tiny_run_inputs(dir);
+  if (learn::fit(run, {}) != learn::FitResult::finished) throw std::runtime_error("the tiny run did not finish");
+  return run.run;
 }
 
 }  // namespace auvnet::test

@@ -11,6 +11,9 @@
 #include "auvnet/texture/error.h"
 #include "auvnet/texture/export_run.h"
 #include "auvnet/texture/new_shapes.h"
+#include "auvnet/texture/surface_mapper.h"
+#include "auvnet/learn/io/trained_model.h"
+#include "auvnet/learn/io/training_set_file.h"
 #include "auvnet/texture/transfer.h"
 #include "message_of.h"
 #include "test_meshes.h"
@@ -20,16 +23,10 @@ namespace fs = std::filesystem;
 namespace geo = auvnet::geometry;
 namespace texture = auvnet::texture;
 namespace eval = auvnet::eval;
+namespace learn = auvnet::learn;
 using auvnet::test::message_of;
 
 namespace {
-
-// DIR/run: the tiny preset trained on DIR/data (two boxes, "long" and "tall", +y up, +x front).
-fs::path tiny_run(const auvnet::test::ScratchDir& dir) {
-  const auvnet::learn::FitOptions run = auvnet::test::write_tiny_run_inputs(dir);
-  if (auvnet::learn::fit(run, {}) != auvnet::learn::FitResult::finished) throw std::runtime_error("tiny run failed");
-  return run.run;
-}
 
 // Where the rotation of a shape's source -> normalised transform sends `axis`, as a unit vector.
 Eigen::Vector3d normalised_direction(const fs::path& file, const Eigen::Vector3d& axis) {
@@ -53,7 +50,7 @@ TEST(TransferNames, AnUnexportedNameIsReportedWithTheExportedOnes) {
 
 TEST(NewShapes, NamesAreCheckedBeforeTheChartFramesAndNewMeshesKeepTheAxesGiven) {
   auvnet::test::ScratchDir dir;
-  const fs::path run = tiny_run(dir);
+  const fs::path run = auvnet::test::fit_tiny_run(dir);  // two boxes, long and tall, +y up, +x front
 
   // An unknown --shapes name stops the export before the chart frames are fitted.
   texture::ExportOptions exporting;
@@ -100,4 +97,58 @@ TEST(NewShapes, NamesAreCheckedBeforeTheChartFramesAndNewMeshesKeepTheAxesGiven)
       normalised_direction(geo::shape_file(fitting.out / "dataset", "deep"), Eigen::Vector3d::UnitZ());
   EXPECT_LT((front_of_new - front_of_run).norm(), 1e-9) << front_of_new.transpose() << " vs " << front_of_run.transpose();
   EXPECT_TRUE(fs::exists(fitting.out / "export" / "deep" / "model.obj"));
+}
+
+// A new mesh that is a training shape again (the long box under another name, so its points are
+// drawn anew): in the fit, which trained on both, it must land where the training shape does, in
+// its code and in the charts and coordinates of its points, much nearer than the other training
+// shape does. (Not where the run put the training shape: one epoch of the tiny run's fit moves
+// the whole map by more than the span of its chart frames, which are 0.03 wide in raw UV.)
+TEST(NewShapes, ATrainingShapeFittedAgainLandsWhereTheTrainingShapeDoes) {
+  auvnet::test::ScratchDir dir;
+  const fs::path run = auvnet::test::fit_tiny_run(dir);
+  fs::create_directories(dir / "new");
+  fs::copy_file(dir / "in/long.obj", dir / "new/long-again.obj");
+  texture::NewShapesOptions fitting;
+  fitting.meshes = {dir / "new/long-again.obj"};
+  fitting.run = run;
+  fitting.out = dir / "new-fit";
+  fitting.epochs = 1;
+  fitting.texture.size = 32;
+  ASSERT_EQ(texture::fit_new_shapes(fitting, {}).names, std::vector<std::string>{"long-again"});
+  const fs::path fit = fitting.out / "fit";
+
+  const geo::ShapeRecord trained = geo::read_shape(geo::shape_file(dir / "data", "long"));
+  const geo::ShapeRecord again = geo::read_shape(geo::shape_file(fitting.out / "dataset", "long-again"));
+  const geo::ShapeRecord tall = geo::read_shape(geo::shape_file(dir / "data", "tall"));
+  EXPECT_TRUE(again.transform.isApprox(trained.transform, 1e-12));  // normalised alike
+
+  // The fit's encoder: the code of the mesh again next to the training shape's.
+  learn::TrainedModel model = learn::load_trained_model(fit);
+  torch::NoGradGuard no_grad;
+  const auto code = [&](const geo::ShapeRecord& record) { return model.model->encode(learn::to_training_shape(record).voxels).z; };
+  const double code_moved = (code(again) - code(trained)).norm().item<double>();
+  const double code_other = (code(tall) - code(trained)).norm().item<double>();
+
+  // The training shape's points through the fit under each code, in the run's chart frames.
+  const texture::ChartFrames frames = texture::read_chart_frames(texture::chart_frames_file(fit));
+  const Eigen::MatrixXd points = trained.cloud.points.cast<double>(), normals = trained.cloud.normals.cast<double>();
+  const texture::SurfaceMapper fitted(fit);
+  const auto in_texture = [&](const geo::ShapeRecord& record) {
+    const texture::SurfaceMaps maps = fitted.map(record.voxels, points, normals);
+    const Eigen::VectorXi chart = texture::chart_of(maps.masks);
+    Eigen::MatrixXd tex(maps.uv.rows(), 2);
+    for (Eigen::Index i = 0; i < tex.rows(); ++i) tex.row(i) = frames.to_texture(chart[i], maps.uv.row(i).transpose()).transpose();
+    return std::make_pair(chart, tex);
+  };
+  const auto [chart, tex] = in_texture(trained);
+  const auto [chart_again, tex_again] = in_texture(again);
+  const auto [chart_tall, tex_tall] = in_texture(tall);
+  const double same_chart = (chart.array() == chart_again.array()).cast<double>().mean();
+  const double moved = (tex_again - tex).rowwise().norm().mean(), other = (tex_tall - tex).rowwise().norm().mean();
+  std::printf("code moved %.5f (the tall box's %.5f); same chart %.4f; points moved %.5f (under the tall box's code %.5f)\n",
+              code_moved, code_other, same_chart, moved, other);
+  EXPECT_LT(code_moved, 0.25 * code_other);
+  EXPECT_GT(same_chart, 0.95);
+  EXPECT_LT(moved, 0.25 * other);
 }
