@@ -20,15 +20,22 @@ target_link_libraries(reliability_tests PRIVATE auvnet::texture auvnet::learn_io
   nlohmann_json::nlohmann_json opencv_core GTest::gtest GTest::gtest_main)
 gtest_discover_tests(reliability_tests DISCOVERY_TIMEOUT 120)
 
+# Reads back every file the tools left under a final name (the kill and full-disk cases below).
+add_executable(reliability_check_outputs check_outputs.cpp)
+target_link_libraries(reliability_check_outputs PRIVATE auvnet::learn_io auvnet::geometry nlohmann_json::nlohmann_json
+  opencv_core opencv_imgcodecs)
+
 # The tools themselves on bad input (cli_cases.sh): the setup preprocesses two sample cars, fits
-# a tiny run and exports it (some 15 s); each case then works in a folder of its own.
+# a tiny run and exports it (some 5 s); each case then works in a folder of its own. The killed-*
+# cases kill each tool at seeded moments (AUVNET_KILL_SEED) and compare the finished result with
+# an uninterrupted run's.
 set(AUVNET_CLI_WORK ${CMAKE_CURRENT_BINARY_DIR}/cli)
 set(AUVNET_CLI_CASES export-sizes export-failure-counted export-killed damaged-checkpoint full-disk fit-twice
-    transfer-cell preprocess-counts valid-glb)
+    transfer-cell preprocess-counts valid-glb killed-preprocess killed-fit killed-export)
 foreach(name setup ${AUVNET_CLI_CASES})
   add_test(NAME reliability_cli_${name}
     COMMAND ${CMAKE_COMMAND} -E env GLTF_VALIDATOR=${PROJECT_BINARY_DIR}/tools/node_modules/gltf-validator
-            PYTHON=${AUVNET_PYTHON}
+            PYTHON=${AUVNET_PYTHON} CHECK_OUTPUTS=$<TARGET_FILE:reliability_check_outputs>
             bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_cases.sh ${PROJECT_BINARY_DIR}/apps ${PROJECT_SOURCE_DIR}
             ${AUVNET_CLI_WORK} ${name})
   if(name STREQUAL "setup")

@@ -28,6 +28,75 @@ refused() {
 }
 no_temporaries() { [ -z "$(find "$1" -name '.*.tmp*' 2>/dev/null)" ] || fail "temporary files left in $1: $(find "$1" -name '.*.tmp*')"; }
 
+# --- Killed runs (the killed-* cases) -----------------------------------------------------------
+# Each tool is stopped at seeded moments: fractions of an uninterrupted run's wall time (measured
+# first, in the case itself, under the same load), one in each of KILL_MOMENTS equal slices of
+# [5 %, 95 %] so that early, middle and late moments are all tried, and once as soon as a temporary
+# file of the tool appears (a write in progress). AUVNET_KILL_SEED replays (or varies) the moments.
+KILL_SEED=${AUVNET_KILL_SEED:-1} KILL_MOMENTS=${AUVNET_KILL_MOMENTS:-3}
+
+# moments SECONDS WRITING: one "DELAY" line per seeded moment, then the glob WRITING.
+moments() {
+  local i u
+  echo "kill moments of seed $KILL_SEED (AUVNET_KILL_SEED=$KILL_SEED replays them), of $1 s uninterrupted" >&2
+  for ((i = 0; i < KILL_MOMENTS; i++)); do
+    u=$(printf '%s %s %d' "$KILL_SEED" "$CASE" "$i" | cksum | cut -d' ' -f1)  # CRC-32: the same everywhere
+    awk -v t="$1" -v i="$i" -v n="$KILL_MOMENTS" -v u="$((u % 1000))" 'BEGIN { printf "%.3f\n", t * (0.05 + 0.9 * (i + u / 1000) / n) }'
+  done
+  echo "$2"
+}
+
+# timed NAME CMD...: runs CMD like run, fails unless it exits 0; sets seconds to its wall time.
+timed() {
+  local start=$EPOCHREALTIME
+  run "$@"
+  [ "$status" -eq 0 ] || fail "$1: exit status $status"
+  seconds=$(awk -v a="$start" -v b="$EPOCHREALTIME" 'BEGIN { printf "%.3f", b - a }')
+}
+
+# stop_at NAME SIGNAL WHEN CMD...: starts CMD (output in NAME.{out,err}) and sends SIGNAL after
+# WHEN seconds, or, when WHEN is a glob, as soon as a file matches it. Sets stopped to 1 when the
+# signal found the process running, to 0 when it had ended first (that moment then tests nothing).
+stop_at() {
+  local name=$1 signal=$2 when=$3 pid; shift 3
+  "$@" >"$WORK/$CASE/$name.out" 2>"$WORK/$CASE/$name.err" &
+  pid=$!
+  if [[ $when == /* ]]; then
+    while kill -0 "$pid" 2>/dev/null && ! compgen -G "$when" >/dev/null; do :; done
+  else
+    sleep "$when"
+  fi
+  kill "-$signal" "$pid" 2>/dev/null
+  { wait "$pid"; } 2>/dev/null  # the shell's own "Killed" notice is not the tool's output
+  # Told by the exit status (a kill "succeeds" on a process that ended but is not reaped yet):
+  # 137 is SIGKILL's, 143 SIGTERM's before auv-fit handles it, 130 auv-fit's own "stopped".
+  case $? in 137) stopped=$([ "$signal" = KILL ] && echo 1 || echo 0) ;; 130 | 143) stopped=1 ;; *) stopped=0 ;; esac
+}
+
+# kill_moment NAME SIGNAL WHEN PREPARE CMD...: stop_at after PREPARE (a command that sets up the
+# output folder). A run faster than the measured one (the machine less loaded) may end before a
+# late moment: then the moment is tried again at half its delay, up to three times. Leaves the
+# delay used in `when`.
+kill_moment() {
+  local name=$1 signal=$2 prepare=$4 try
+  when=$3
+  shift 4
+  for try in 1 2 3; do
+    $prepare
+    stop_at "$name" "$signal" "$when" "$@"
+    [ "$stopped" -eq 1 ] || [[ $when == /* ]] || [ "$try" -eq 3 ] || { when=$(awk -v t="$when" 'BEGIN { printf "%.3f", t / 2 }'); continue; }
+    break
+  done
+}
+
+# readable killed|--finished [--same-parameters RUN_A RUN_B] PATH...: every file under a final name
+# reads back (after a kill, the dead writer's temporaries and a torn last log line are allowed;
+# --finished allows neither); with --same-parameters, the two runs' parameters are equal bit for bit.
+readable() {
+  local mode=$1; shift
+  "$CHECK_OUTPUTS" ${mode#killed} "$@" >"$WORK/$CASE/check.out" 2>&1 || fail "$(cat "$WORK/$CASE/check.out")"
+}
+
 rm -rf "${WORK:?}/$CASE"  # each case starts afresh, whatever an earlier run left
 mkdir -p "$WORK/$CASE"
 case $CASE in
@@ -112,9 +181,42 @@ damaged-checkpoint)
   [ ! -e "$WORK/$CASE/export" ] || fail "auv-export wrote files from a damaged checkpoint"
   ;;
 full-disk)
-  # A file size limit stands in for a full disk (writes past it fail with EFBIG; SIGXFSZ ignored).
-  refused fit "cannot write" bash -c "trap '' XFSZ; ulimit -f 48; exec $FIT --dataset $WORK/data --preset $WORK/tiny.toml --out $WORK/$CASE/run --threads 1"
-  no_temporaries "$WORK/$CASE/run"
+  # A file size limit stands in for a full disk (writes past it fail with EFBIG; SIGXFSZ ignored),
+  # set between the sizes of a tool's files so that the largest write fails: each tool must name
+  # the file (its final name), leave nothing half-written and keep what was there before.
+  limited() { local kb=$1; shift; (trap '' XFSZ && ulimit -f "$kb" && exec "$@"); }  # limited KIB CMD...
+  kb() { echo $(($(stat -c %s "$1") / 1024 / 2)); }  # half the file's size, in ulimit's KiB
+  # auv-fit, a new run: 48 KiB holds the previews (16 KiB), not the first checkpoint (400 KiB).
+  refused fit "$WORK/$CASE/run/checkpoint.pt: cannot write the checkpoint" \
+    limited 48 "$FIT" --dataset "$WORK/data" --preset "$WORK/tiny.toml" --out "$WORK/$CASE/run" --threads 1
+  readable --finished "$WORK/$CASE/run"
+  # auv-fit --resume of a run stopped mid-way: the next checkpoint cannot be written, the last one
+  # stays as it was, and a resume with room finishes the run.
+  stop_at stopped TERM "$WORK/$CASE/resumed/checkpoint.pt" \
+    "$FIT" --dataset "$WORK/data" --preset "$WORK/tiny.toml" --out "$WORK/$CASE/resumed" --threads 1 --epochs-scale 5
+  cp "$WORK/$CASE/resumed/checkpoint.pt" "$WORK/$CASE/before.pt"
+  refused resume "$WORK/$CASE/resumed/checkpoint.pt: cannot write the checkpoint" \
+    limited "$(kb "$WORK/$CASE/before.pt")" "$FIT" --out "$WORK/$CASE/resumed" --resume --threads 1
+  cmp "$WORK/$CASE/before.pt" "$WORK/$CASE/resumed/checkpoint.pt" || fail "the last checkpoint was changed"
+  readable --finished "$WORK/$CASE/resumed"
+  run resume-with-room "$FIT" --out "$WORK/$CASE/resumed" --resume --threads 1
+  [ "$status" -eq 0 ] || fail "the resume with room exited $status"
+  # auv-export over an earlier export: the OBJs (250 KiB and more) cannot be written; the earlier
+  # shape folders stay whole.
+  cp -r "$WORK/export" "$WORK/$CASE/export"
+  refused export "$WORK/$CASE/export/M8/model.obj: cannot write" \
+    limited "$(kb "$WORK/export/ATT/model.obj")" "$EXPORT" --run "$WORK/run" --out "$WORK/$CASE/export" --size 64 --threads 1
+  diff -r "$WORK/export" "$WORK/$CASE/export" || fail "the earlier export was changed"
+  # auv-preprocess adding M8 to a dataset that holds ATT: M8's shape file cannot be written (once
+  # SIGSEGV at exit, in HDF5's clean-up of the file its failed close left open).
+  cp -r "$WORK/data" "$WORK/$CASE/data" && rm -r "$WORK/$CASE/data/shapes/M8"
+  refused preprocess "$WORK/$CASE/data/shapes/M8/vertices_normals_colors_voxels.hdf5: cannot write" \
+    limited "$(kb "$WORK/data/shapes/M8/vertices_normals_colors_voxels.hdf5")" "$PRE" --input "$WORK/input" \
+      --output "$WORK/$CASE/data" --preset "$WORK/tiny.toml" --points 3000 --voxels 16 --jobs 1
+  cmp "$WORK/data/shapes/ATT/vertices_normals_colors_voxels.hdf5" "$WORK/$CASE/data/shapes/ATT/vertices_normals_colors_voxels.hdf5" ||
+    fail "ATT's shape file was changed"
+  [ ! -e "$WORK/$CASE/data/shapes/M8/vertices_normals_colors_voxels.hdf5" ] || fail "M8's shape file stands"
+  readable --finished "$WORK/$CASE/data"
   ;;
 fit-twice)
   # The second auv-fit on one --out is refused while the first runs; the first is not disturbed.
@@ -143,6 +245,95 @@ valid-glb)
   [ -n "${GLTF_VALIDATOR:-}" ] && [ -f "$GLTF_VALIDATOR/index.js" ] || { echo "SKIP: gltf-validator not installed (scripts/setup.sh)"; exit 77; }
   $TRANSFER --exports "$WORK/export" --grid 2 --cell 32 --out "$WORK/$CASE/transfer" || fail "auv-transfer"
   node "$SOURCE/tests/reliability/validate_glb.js" "$WORK"/export/*/model.glb "$WORK/$CASE/transfer/transfer.glb" || fail "validator"
+  ;;
+killed-preprocess)
+  # One shape after the other, 20000 points each so that the writes are a good part of the run. A
+  # shape file that stood complete after the kill must be skipped by the re-run, not redone; the
+  # finished dataset is byte-identical to the reference.
+  pre() { echo "$PRE" --input "$WORK/input" --output "$WORK/$CASE/$1" --preset "$WORK/tiny.toml" --points 20000 --voxels 16 --jobs 1; }
+  timed reference $(pre reference)
+  n=0
+  for when in $(moments "$seconds" "$WORK/$CASE/out/shapes/*/.*.tmp*"); do
+    n=$((n + 1))
+    kill_moment "killed-$n" KILL "$when" "rm -rf $WORK/$CASE/out" $(pre out)
+    readable killed "$WORK/$CASE/out"
+    kept=$(cd "$WORK/$CASE/out/shapes" 2>/dev/null && ls -d */vertices_normals_colors_voxels.hdf5 2>/dev/null | cut -d/ -f1)
+    echo "moment $n: SIGKILL at ${when/#\/*/a write} of ${seconds} s (killed: $stopped): complete after it: ${kept:-none}; $(head -1 "$WORK/$CASE/check.out")"
+    run "rerun-$n" $(pre out)
+    [ "$status" -eq 0 ] || fail "moment $n: the re-run exited $status"
+    for name in $kept; do
+      grep -q "^$name: already done, skipped" "$WORK/$CASE/rerun-$n.out" || fail "moment $n: the complete $name was redone"
+    done
+    readable --finished "$WORK/$CASE/out"
+    diff -r "$WORK/$CASE/reference" "$WORK/$CASE/out" || fail "moment $n: the dataset differs from the uninterrupted run's"
+  done
+  ;;
+killed-fit)
+  # 40 epochs (--epochs-scale 20), a checkpoint after each: the moments fall in training, not only
+  # in LibTorch's start. After a SIGKILL the run is resumed from its last checkpoint (or started
+  # again when it has none); after a SIGTERM auv-fit stops mid-epoch and writes one. The finished
+  # run must hold the reference's parameters bit for bit (one thread both), the same previews and
+  # the same log (but for each epoch's seconds).
+  fit_new() { echo "$FIT" --dataset "$WORK/data" --preset "$WORK/tiny.toml" --out "$WORK/$CASE/$1" --threads 1 --epochs-scale 20; }
+  untimed_log() { sed 's/"seconds":[-0-9.e+]*,//' "$1"; }
+  timed reference $(fit_new reference)
+  n=0
+  for when in $(moments "$seconds" "$WORK/$CASE/out/.checkpoint.pt.tmp") TERM; do
+    n=$((n + 1))
+    signal=KILL
+    if [ "$when" = TERM ]; then  # Ctrl-C's path, in the middle of the run
+      signal=TERM when=$(awk -v t="$seconds" 'BEGIN { printf "%.3f", t / 2 }')
+    fi
+    kill_moment "killed-$n" $signal "$when" "rm -rf $WORK/$CASE/out" $(fit_new out)
+    readable killed "$WORK/$CASE/out"
+    # An epoch auv-fit reported is never lost: its line is printed after its checkpoint is written.
+    reported=$(grep -c "^epoch" "$WORK/$CASE/killed-$n.out")
+    kept=$(sed -n 's/.*checkpoint.pt: epoch //p' "$WORK/$CASE/check.out")
+    [ "${kept:-0}" -ge "$reported" ] || fail "moment $n: $reported epochs reported, the checkpoint holds ${kept:-none}"
+    echo "moment $n: SIG$signal at ${when/#\/*/a checkpoint write} of ${seconds} s (stopped: $stopped): $reported epochs reported, checkpoint at epoch ${kept:-none}; $(head -1 "$WORK/$CASE/check.out")"
+    if [ -f "$WORK/$CASE/out/checkpoint.pt" ]; then
+      run "resume-$n" "$FIT" --out "$WORK/$CASE/out" --resume --threads 1
+    else
+      run "resume-$n" $(fit_new out)
+    fi
+    [ "$status" -eq 0 ] || fail "moment $n: the resumed fit exited $status"
+    echo "  then: $(grep -o 'resuming at .*' "$WORK/$CASE/resume-$n.out" || echo 'started again (no checkpoint)')"
+    readable --finished --same-parameters "$WORK/$CASE/reference" "$WORK/$CASE/out" "$WORK/$CASE/out"
+    diff -r "$WORK/$CASE/reference/previews" "$WORK/$CASE/out/previews" || fail "moment $n: other previews"
+    for f in run.json preset.toml; do cmp "$WORK/$CASE/reference/$f" "$WORK/$CASE/out/$f" || fail "moment $n: $f"; done
+    cmp <(untimed_log "$WORK/$CASE/reference/losses.jsonl") <(untimed_log "$WORK/$CASE/out/losses.jsonl") ||
+      fail "moment $n: another loss log"
+  done
+  ;;
+killed-export)
+  # Into a folder holding an earlier export of the same run (the setup's): after every kill each
+  # shape folder is still there and whole (the earlier one or its finished replacement, which are
+  # byte-identical), so nothing earlier is lost. The run's chart frames are fitted again each time
+  # (removed from the copy), so kills land in that step too.
+  fresh_run() { rm -rf "$WORK/$CASE/$1" && cp -r "$WORK/run" "$WORK/$CASE/$1" && rm "$WORK/$CASE/$1/chart_frames.json"; }
+  earlier_export() { rm -rf "$WORK/$CASE/out" && cp -r "$WORK/export" "$WORK/$CASE/out" && fresh_run run; }
+  export_into() { echo "$EXPORT" --run "$WORK/$CASE/$1" --out "$WORK/$CASE/$2" --size 64 --threads 1; }
+  fresh_run run-reference
+  timed reference $(export_into run-reference reference)
+  n=0
+  for when in $(moments "$seconds" "$WORK/$CASE/out/.*.tmp*"); do
+    n=$((n + 1))
+    kill_moment "killed-$n" KILL "$when" earlier_export $(export_into run out)
+    readable killed "$WORK/$CASE/out" "$WORK/$CASE/run"
+    for name in ATT M8; do
+      diff -r "$WORK/$CASE/reference/$name" "$WORK/$CASE/out/$name" >/dev/null || fail "moment $n: $name lost or changed by the kill"
+    done
+    left=$(cd "$WORK/$CASE/out" && ls -d .*.tmp* 2>/dev/null)
+    echo "moment $n: SIGKILL at ${when/#\/*/a shape folder write} of ${seconds} s (killed: $stopped): left ${left:-no temporaries}; $(head -1 "$WORK/$CASE/check.out")"
+    run "rerun-$n" $(export_into run out)
+    [ "$status" -eq 0 ] || fail "moment $n: the re-run exited $status"
+    for stale in $left; do
+      grep -q "removed .*/$stale, left by an export that did not finish" "$WORK/$CASE/rerun-$n.out" || fail "moment $n: $stale not reported"
+    done
+    readable --finished "$WORK/$CASE/out" "$WORK/$CASE/run"
+    diff -r "$WORK/$CASE/reference" "$WORK/$CASE/out" || fail "moment $n: the export differs from the uninterrupted run's"
+    cmp "$WORK/$CASE/run-reference/chart_frames.json" "$WORK/$CASE/run/chart_frames.json" || fail "moment $n: other chart frames"
+  done
   ;;
 *) fail "unknown case" ;;
 esac

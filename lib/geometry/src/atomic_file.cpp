@@ -37,6 +37,14 @@ void move_into_place(const fs::path& temporary, const fs::path& target) {
   fs::rename(temporary, target);
 }
 
+// The writer names the path it was given, the temporary one; the user knows only the target.
+std::string with_target_name(std::string message, const std::string& temporary, const std::string& target) {
+  for (size_t at = message.find(temporary); at != std::string::npos; at = message.find(temporary, at + target.size())) {
+    message.replace(at, temporary.size(), target);
+  }
+  return message;
+}
+
 }  // namespace
 
 void write_atomically(const fs::path& target, const std::function<void(const fs::path&)>& write) {
@@ -54,6 +62,9 @@ void write_atomically(const fs::path& target, const std::function<void(const fs:
     fs::remove_all(temporary, error);
     throw GeometryError(target.string() + ": cannot write or move the finished file into place (" +
                         e.code().message() + ")");
+  } catch (const GeometryError& e) {
+    fs::remove_all(temporary, error);
+    throw GeometryError(with_target_name(e.what(), temporary.string(), target.string()));
   } catch (...) {
     fs::remove_all(temporary, error);
     throw;

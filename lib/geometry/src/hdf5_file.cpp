@@ -1,5 +1,6 @@
 #include "hdf5_file.h"
 
+#include <fstream>
 #include <numeric>
 
 #include "auvnet/geometry/error.h"
@@ -45,9 +46,16 @@ std::mutex& hdf5_lock() {
 File File::create(const std::filesystem::path& path) {
   const Id fcpl(H5Pcreate(H5P_FILE_CREATE), H5Pclose);
   H5Pset_obj_track_times(fcpl, false);
-  const hid_t id = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, fcpl, H5P_DEFAULT);
+  // Built in memory (the core driver, no backing store) and written out whole by close(): when
+  // HDF5's own writer meets a full disk, its failed close leaves the file in the library's tables
+  // and the library's exit handler crashes on it (auv-preprocess ended in SIGSEGV after the error).
+  const Id fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
+  H5Pset_fapl_core(fapl, size_t{1} << 20, false);
+  const hid_t id = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, fcpl, fapl);
   if (id < 0) throw GeometryError(path.string() + ": cannot create the HDF5 file");
-  return File(id, path);
+  File file(id, path);
+  file.in_memory_ = true;
+  return file;
 }
 
 File File::open(const std::filesystem::path& path) {
@@ -56,7 +64,7 @@ File File::open(const std::filesystem::path& path) {
   return File(id, path);
 }
 
-File::File(File&& other) noexcept : id_(other.id_), path_(std::move(other.path_)) {
+File::File(File&& other) noexcept : id_(other.id_), path_(std::move(other.path_)), in_memory_(other.in_memory_) {
   other.id_ = H5I_INVALID_HID;
 }
 
@@ -65,11 +73,27 @@ File::~File() {
 }
 
 void File::close() {
-  if (id_ >= 0 && H5Fclose(id_) < 0) {
-    id_ = H5I_INVALID_HID;
-    fail("cannot finish writing (disk full?)");
-  }
+  if (id_ < 0) return;
+  const hid_t id = id_;
   id_ = H5I_INVALID_HID;
+  if (!in_memory_) {
+    if (H5Fclose(id) < 0) fail("cannot close the HDF5 file");
+    return;
+  }
+  std::vector<char> image;
+  // The image is taken from the driver's buffer: the metadata (the superblock's end of file, the
+  // root group's entries) must be flushed into it first.
+  ssize_t size = H5Fflush(id, H5F_SCOPE_LOCAL) < 0 ? -1 : H5Fget_file_image(id, nullptr, 0);
+  if (size > 0) {
+    image.resize(static_cast<size_t>(size));
+    size = H5Fget_file_image(id, image.data(), image.size());
+  }
+  const bool closed = H5Fclose(id) >= 0;  // in memory: nothing of it is on disk yet
+  if (size <= 0 || !closed) fail("cannot assemble the HDF5 file in memory");
+  std::ofstream out(path_, std::ios::binary | std::ios::trunc);
+  out.write(image.data(), static_cast<std::streamsize>(image.size()));
+  out.close();
+  if (!out) fail("cannot write (disk full or no permission?)");
 }
 
 void File::fail(const std::string& what) const { throw GeometryError(path_.string() + ": " + what); }

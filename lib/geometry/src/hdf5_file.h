@@ -15,7 +15,7 @@ std::mutex& hdf5_lock();
 
 class File {
  public:
-  // Creates (truncating) or opens read-only.
+  // Creates (in memory until close() writes it) or opens read-only.
   static File create(const std::filesystem::path& path);
   static File open(const std::filesystem::path& path);
   File(File&& other) noexcept;
@@ -40,6 +40,8 @@ class File {
   std::string string_attribute(const std::string& name) const;
   long int_attribute(const std::string& name) const;
 
+  // Ends the file; for a created one, writes it to its path (throws GeometryError when the disk
+  // is full: nothing of a failed write is left open in HDF5).
   void close();
   const std::filesystem::path& path() const { return path_; }
 
@@ -52,6 +54,7 @@ class File {
 
   hid_t id_ = H5I_INVALID_HID;
   std::filesystem::path path_;
+  bool in_memory_ = false;  // made by create(): close() writes its image to path_
 };
 
 }  // namespace auvnet::geometry::hdf5
