@@ -27,13 +27,6 @@ add_executable(simplify_cars simplify_cars.cpp)
 target_link_libraries(simplify_cars PRIVATE auvnet::geometry auvnet::texture auvnet::common opencv_imgproc opencv_imgcodecs CLI11::CLI11)
 target_compile_options(simplify_cars PRIVATE -Wall -Wextra)
 
-# The wheel arches of the cars-wheels prior against the shared cars' wheel centres (issue 16).
-find_package(nlohmann_json CONFIG REQUIRED)
-add_executable(wheel_arches_cars wheel_arches_cars.cpp)
-target_include_directories(wheel_arches_cars PRIVATE ${PROJECT_SOURCE_DIR}/lib/geometry/src)
-target_link_libraries(wheel_arches_cars PRIVATE auvnet::geometry nlohmann_json::nlohmann_json CLI11::CLI11)
-target_compile_options(wheel_arches_cars PRIVATE -Wall -Wextra)
-
 # Aligned texture export over a run's cars (issue 5): time and fidelity, raster against splat.
 add_executable(export_cars export_cars.cpp)
 target_link_libraries(export_cars PRIVATE auvnet::texture auvnet::geometry auvnet::common CLI11::CLI11)

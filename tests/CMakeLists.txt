@@ -48,7 +48,6 @@ add_executable(geometry_tests
   geometry/untangle_test.cpp
   geometry/uv_cuts_test.cpp
   geometry/voxelize_test.cpp
-  geometry/wheel_arches_test.cpp
 )
 # src/: the tests of internal helpers (the chair seat height) include their private headers.
 target_include_directories(geometry_tests PRIVATE geometry ${PROJECT_SOURCE_DIR}/lib/geometry/src)

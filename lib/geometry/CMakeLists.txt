@@ -32,7 +32,6 @@ add_library(auvnet_geometry SHARED
   src/prior.cpp
   src/prior_chairs.cpp
   src/prior_cars.cpp
-  src/wheel_arches.cpp
   src/sample.cpp
   src/shape_mesh.cpp
   src/shape_sources.cpp

@@ -176,8 +176,7 @@ TEST(PriorVdriftCars, GameCarSurfaces) {
 
 const std::vector<std::string> kNames = {
     "triplegangers-heads", "renderpeople-bodies", "turbosquid-animals", "turbosquid-cars",
-    "shapenet-cars",       "shapenet-chairs",     "vdrift-cars",         "cars-sides",
-    "cars-wheels"};
+    "shapenet-cars",       "shapenet-chairs",     "vdrift-cars",         "cars-sides"};
 
 TEST(PriorRegistry, TableHoldsEveryDatasetInAFixedOrder) {
   std::vector<std::string> names;

@@ -111,11 +111,6 @@ const std::vector<Prior>& prior_table() {
        "scaled to the shape's box; a, b, c a typical car's half extents)",
        "left chart if p_z lies above the box centre, right chart otherwise (cars face +x, up +y)",
        &car_sides_prior},
-      {"cars-wheels", 2,
-       "cars-sides, with x^ and y^ warped piecewise linearly so that the wheel arches found in the "
-       "side view land on a typical car's (box scaling where none are found)",
-       "left chart if p_z lies above the box centre, right chart otherwise (cars face +x, up +y)",
-       &car_wheels_prior},
   };
   return table;
 }

@@ -31,11 +31,4 @@ namespace auvnet::geometry {
 // Throws GeometryError naming `shape` on bad input (see check_prior_input).
 PriorTargets car_sides_prior(const PointCloud& cloud, const std::string& shape);
 
-// cars-wheels: cars-sides with the wheels in a typical car's places. Before the side view, x^ is
-// warped piecewise linearly so that the rear and front wheel arches found (wheel_arches.h) land
-// where a typical car's are, and y^ so that their centres' height does; a car whose arches are not
-// found keeps its box scaling (as cars-sides). Wheelbase and overhangs vary from car to car more
-// than the box shows, and the wheel zones follow the wheels, not the box.
-PriorTargets car_wheels_prior(const PointCloud& cloud, const std::string& shape);
-
 }  // namespace auvnet::geometry
