@@ -17,6 +17,10 @@ option(AUVNET_BUILD_APPS "Build the command-line tools" ON)
 # Only the learner, its tests and its step benchmark, needing nothing but LibTorch (and GoogleTest
 # for the tests): for machines with a CUDA LibTorch and none of the Debian packages.
 option(AUVNET_LEARN_ONLY "Build only lib/learn (LibTorch alone)" OFF)
+# The libFuzzer targets of fuzz/ (issue 21), in a tree of their own configured with clang-16
+# (fuzz/README.md): the geometry layer and the parsers of the later layers, instrumented; no
+# apps, tests or benchmarks.
+option(AUVNET_FUZZ "Build the fuzzers of fuzz/ instead of the product (clang-16)" OFF)
 
 # Build time (issue 23, docs/results.md): most of a translation unit's compile time is the LibTorch
 # (and OpenCV, Eigen, GoogleTest) headers, so sources are compiled in unity batches of 8 files
@@ -40,16 +44,30 @@ set(AUVNET_SOURCE_CONFIG_DIR "${PROJECT_SOURCE_DIR}/data/configs")
 set(AUVNET_INSTALL_CONFIG_DIR "${CMAKE_INSTALL_FULL_DATADIR}/auvnet/configs")
 file(RELATIVE_PATH AUVNET_CONFIG_DIR_FROM_LIBRARY "${CMAKE_INSTALL_FULL_LIBDIR}" "${AUVNET_INSTALL_CONFIG_DIR}")
 
+if(AUVNET_FUZZ)
+  include(fuzz/sanitize.cmake)
+endif()
+
 # Found here, not in lib/learn: Torch's imported targets are visible only below where it is found.
-find_package(Torch REQUIRED)
+# The fuzz tree links it only into the fuzzers of parsers whose headers use Torch's types.
+if(AUVNET_FUZZ)
+  find_package(Torch QUIET)
+else()
+  find_package(Torch REQUIRED)
+endif()
 
 add_subdirectory(lib)
+if(AUVNET_FUZZ)
+  add_subdirectory(fuzz)
+  return()
+endif()
 if(AUVNET_BUILD_APPS AND NOT AUVNET_LEARN_ONLY)
   add_subdirectory(apps)
 endif()
 if(AUVNET_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+  add_subdirectory(fuzz)  # the fuzzers' inputs replayed, and a short run of each built fuzzer
 endif()
 
 install(DIRECTORY data/configs/ DESTINATION ${CMAKE_INSTALL_DATADIR}/auvnet/configs)

@@ -1,4 +1,10 @@
 add_subdirectory(common)
+# The fuzz tree builds the geometry layer only: the fuzzers of the later layers compile their
+# parsers' own files (fuzz/CMakeLists.txt), which spares it the LibTorch-heavy rest.
+if(AUVNET_FUZZ)
+  add_subdirectory(geometry)
+  return()
+endif()
 if(NOT AUVNET_LEARN_ONLY)
   add_subdirectory(geometry)
 endif()

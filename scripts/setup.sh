@@ -42,3 +42,8 @@ cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j"$(nproc)"
 # The validator is a JavaScript package, pinned; the reliability tests find it in build/tools.
 npm install --prefix build/tools --no-audit --no-fund --no-save gltf-validator@2.0.0-dev.3.10
+# The fuzz tree (fuzz/README.md): the parsers of outside input under libFuzzer, ASan and UBSan,
+# built with clang-16 (no apps, tests or LibTorch-heavy libraries); ctest's fuzz_smoke_* tests
+# run each of its fuzzers for a few seconds.
+cmake -S . -B build-fuzz -G Ninja -DAUVNET_FUZZ=ON -DCMAKE_C_COMPILER=clang-16 -DCMAKE_CXX_COMPILER=clang++-16
+cmake --build build-fuzz -j"$(nproc)"

@@ -11,6 +11,7 @@ find_package(fmt CONFIG REQUIRED)
 find_package(Threads REQUIRED)
 
 add_library(auvnet_geometry SHARED
+  src/assimp_asserts.cpp
   src/atlas.cpp
   src/atomic_file.cpp
   src/bake.cpp
@@ -20,6 +21,7 @@ add_library(auvnet_geometry SHARED
   src/export_glb.cpp
   src/export_obj.cpp
   src/frame.cpp
+  src/gltf_checks.cpp
   src/hdf5_file.cpp
   src/import.cpp
   src/library_folder.cpp

@@ -62,6 +62,7 @@ if(NOT AUVNET_LEARN_ONLY)
     io/src/align2d_figure.cpp
     io/src/align2d_warp.cpp
     io/src/fit.cpp
+    io/src/run_files.cpp
     io/src/run_lock.cpp
     io/src/fit_new_shapes.cpp
     io/src/preset_file.cpp

@@ -6,12 +6,15 @@
 #include <unistd.h>
 
 #include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "message_of.h"
 #include "auvnet/geometry/dataset.h"
 #include "auvnet/learn/error.h"
 #include "auvnet/learn/io/fit.h"
 #include "auvnet/learn/io/preset_file.h"
+#include "auvnet/learn/io/trained_model.h"
 #include "test_meshes.h"
 #include "tiny_preset.h"
 
@@ -48,6 +51,17 @@ class FitRecovery : public ::testing::Test {
   auvnet::test::ScratchDir dir;
   learn::FitOptions options;
 };
+
+// The log's lines without their timings (the one thing two runs may not share).
+std::vector<nlohmann::json> untimed_log(const fs::path& run) {
+  std::vector<nlohmann::json> lines;
+  std::istringstream in(read_file(run / "losses.jsonl"));
+  for (std::string line; std::getline(in, line);) {
+    lines.push_back(nlohmann::json::parse(line));
+    lines.back().erase("seconds");
+  }
+  return lines;
+}
 
 }  // namespace
 
@@ -113,6 +127,32 @@ TEST_F(FitRecovery, ALossThatTurnsNanStopsTheFitAndKeepsTheLastCheckpoint) {
   const std::string message = message_of<learn::LearnError>([&] { learn::fit(resume_of(options), {}); });
   EXPECT_NE(message.find("the loss is not a finite number"), std::string::npos) << message;
   EXPECT_EQ(read_file(learn::checkpoint_file(options.run)), checkpoint);
+}
+
+TEST_F(FitRecovery, StoppedMidEpochAndResumedGivesTheStraightRunsParameters) {
+  torch::set_num_threads(1);  // the same reduction order in every step of both runs
+  learn::FitOptions straight = options;
+  straight.run = dir / "straight";
+  ASSERT_EQ(learn::fit(straight, {}), learn::FitResult::finished);
+
+  // Stopped after the first of epoch 2's two steps, as Ctrl-C stops auv-fit: the checkpoint keeps
+  // the step and the epoch's half-summed losses, and the resume goes on from that step.
+  int steps = 0;
+  learn::FitCallbacks stop;
+  stop.on_step = [&](int, int, int, int) { ++steps; };
+  stop.should_stop = [&] { return steps == 3; };
+  ASSERT_EQ(learn::fit(options, stop), learn::FitResult::stopped);
+  std::vector<std::string> said;
+  learn::FitCallbacks resumed;
+  resumed.message = [&](const std::string& m) { said.push_back(m); };
+  ASSERT_EQ(learn::fit(resume_of(options), resumed), learn::FitResult::finished);
+  EXPECT_NE(std::find(said.begin(), said.end(), "resuming at epoch 2, step 1"), said.end());
+
+  const learn::TrainedModel a = learn::load_trained_model(straight.run), b = learn::load_trained_model(options.run);
+  const auto expected = a.model->named_parameters(), got = b.model->named_parameters();
+  ASSERT_EQ(expected.size(), got.size());
+  for (const auto& item : expected) EXPECT_TRUE(torch::equal(item.value(), got[item.key()])) << item.key();
+  EXPECT_EQ(untimed_log(options.run), untimed_log(straight.run));  // epoch 2's losses summed over both processes
 }
 
 TEST(PresetIntegers, ValuesThatWouldWrapAreRefused) {

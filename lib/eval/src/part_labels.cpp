@@ -1,5 +1,7 @@
 #include "auvnet/eval/part_labels.h"
 
+#include <charconv>
+#include <cstdint>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -17,13 +19,16 @@ Eigen::VectorXi read_label_list(const nlohmann::json& list, int parts, const fs:
   if (!list.is_array()) throw EvalError(file.string() + ": '" + key + "' is not a list");
   Eigen::VectorXi labels(static_cast<Eigen::Index>(list.size()));
   for (size_t i = 0; i < list.size(); ++i) {
-    if (!list[i].is_number_integer()) throw EvalError(file.string() + ": " + key + "[" + std::to_string(i) + "] is not an integer");
-    const int label = list[i].get<int>();
-    if (label < -1 || label >= parts) {
-      throw EvalError(file.string() + ": " + key + "[" + std::to_string(i) + "] = " + std::to_string(label) +
+    const nlohmann::json& item = list[i];
+    if (!item.is_number_integer()) throw EvalError(file.string() + ": " + key + "[" + std::to_string(i) + "] is not an integer");
+    // Compared at the JSON's own width: get<int>() would wrap 4294967296 to the valid label 0.
+    const bool in_range = item.is_number_unsigned() ? item.get<std::uint64_t>() < static_cast<std::uint64_t>(parts)
+                                                    : item.get<std::int64_t>() >= -1 && item.get<std::int64_t>() < parts;
+    if (!in_range) {
+      throw EvalError(file.string() + ": " + key + "[" + std::to_string(i) + "] = " + item.dump() +
                       " is not -1 or an index into part_names (" + std::to_string(parts) + " parts)");
     }
-    labels[static_cast<Eigen::Index>(i)] = label;
+    labels[static_cast<Eigen::Index>(i)] = static_cast<int>(item.get<std::int64_t>());
   }
   return labels;
 }
@@ -77,7 +82,13 @@ Eigen::MatrixXd obj_face_centroids(const fs::path& obj) {
       std::string corner;
       while (words >> corner) {
         // "v", "v/vt", "v//vn", "v/vt/vn"; negative indices count back from the latest vertex.
-        const long index = std::stol(corner.substr(0, corner.find('/')));
+        const std::string digits = corner.substr(0, corner.find('/'));
+        long index = 0;
+        const auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), index);
+        if (error != std::errc() || end != digits.data() + digits.size()) {
+          throw EvalError(obj.string() + ":" + std::to_string(line_number) + ": face corner '" + corner +
+                          "' does not start with a vertex index");
+        }
         const long resolved = index < 0 ? static_cast<long>(vertices.size()) + index : index - 1;
         if (resolved < 0 || resolved >= static_cast<long>(vertices.size())) {
           throw EvalError(obj.string() + ":" + std::to_string(line_number) + ": face corner '" + corner +

@@ -12,6 +12,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "auvnet/geometry/error.h"
+#include "gltf_checks.h"
 #include "obj_checks.h"
 #include "ply_checks.h"
 
@@ -295,6 +296,7 @@ Mesh load_mesh(const fs::path& path, const ImportOptions& options) {
   std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return std::tolower(c); });
   if (extension == ".obj") check_obj_text(path, options.warn);
   if (extension == ".ply") check_ply_header(path);
+  if (extension == ".gltf" || extension == ".glb") check_gltf_json(path);
   Assimp::Importer importer;
   // Drop points and lines; keep only triangles.
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);

@@ -8,6 +8,7 @@
 #include "auvnet/learn/io/preset_file.h"
 #include "auvnet/learn/io/training_set_file.h"
 #include "auvnet/geometry/atomic_file.h"
+#include "run_files.h"
 #include "run_lock.h"
 #include "run_training.h"
 #include "text_file.h"
@@ -21,14 +22,6 @@ fs::path checkpoint_file(const fs::path& run) { return run / "checkpoint.pt"; }
 fs::path preset_copy(const fs::path& run) { return run / "preset.toml"; }
 
 namespace {
-
-// The run's settings: made at the start of a new run, read back on resume.
-struct RunSettings {
-  fs::path dataset;
-  std::string preset_name;
-  double epochs_scale = 1;
-  std::uint64_t seed = 0;
-};
 
 RunSettings start_run(const FitOptions& o, const LearnPreset& preset) {
   if (fs::exists(checkpoint_file(o.run))) {
@@ -48,38 +41,16 @@ RunSettings start_run(const FitOptions& o, const LearnPreset& preset) {
 RunSettings resumed_run(const FitOptions& o) {
   const fs::path file = o.run / "run.json";
   if (!fs::exists(checkpoint_file(o.run))) throw LearnError(o.run.string() + ": no checkpoint to resume from");
-  try {
-    const json j = json::parse(read_text(file));
-    RunSettings s{j.at("dataset").get<std::string>(), j.at("preset").get<std::string>(), j.at("epochs_scale").get<double>(),
-                  j.at("seed").get<std::uint64_t>()};
-    if (!o.dataset.empty()) s.dataset = o.dataset;
-    return s;
-  } catch (const json::exception& e) {
-    throw LearnError(file.string() + ": malformed (" + e.what() + ")");
-  }
+  RunSettings s = parse_run_settings(read_text(file), file);
+  if (!o.dataset.empty()) s.dataset = o.dataset;
+  return s;
 }
 
 // Keeps the log lines of the epochs the checkpoint has (a crash may have logged later ones). A
 // process killed while appending leaves a torn last line: dropped, as its epoch is redone. A
 // damaged line before the last is refused: the log is not the run's.
 void trim_log(const fs::path& log, int epochs_done, const std::function<void(const std::string&)>& say) {
-  std::istringstream in(fs::exists(log) ? read_text(log) : std::string());
-  std::vector<std::string> lines;
-  for (std::string line; std::getline(in, line);) {
-    if (!line.empty()) lines.push_back(line);
-  }
-  std::string kept;
-  for (size_t i = 0; i < lines.size(); ++i) {
-    try {
-      if (json::parse(lines[i]).at("epoch").get<int>() < epochs_done) kept += lines[i] + "\n";
-    } catch (const json::exception& e) {
-      if (i + 1 < lines.size()) {
-        throw LearnError(log.string() + ": line " + std::to_string(i + 1) + " is not a log entry (" + e.what() + ")");
-      }
-      say("warning: " + log.string() + ": its last line is incomplete (the run was killed while writing it); dropped");
-    }
-  }
-  write_text(log, kept);
+  write_text(log, kept_log_lines(fs::exists(log) ? read_text(log) : std::string(), epochs_done, log, say));
 }
 
 // What a killed process leaves in the run folder and no later write replaces: the checkpoint's

@@ -1,0 +1,118 @@
+// What the fuzzers of fuzz/ found (issue 21), each on its kept input (fuzz/regressions/NAME) or a
+// hand-written one: the library refuses the file with its layer's error, naming the file and the
+// problem, where it aborted, crashed or accepted a wrong value before. (ctest's fuzz_replay_NAME
+// replays the same inputs through the fuzzers themselves.)
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+
+#include "auvnet/eval/error.h"
+#include "auvnet/eval/part_labels.h"
+#include "auvnet/geometry/error.h"
+#include "auvnet/geometry/import.h"
+#include "auvnet/learn/error.h"
+#include "message_of.h"
+#include "run_files.h"
+
+namespace fs = std::filesystem;
+using auvnet::test::message_of;
+using namespace auvnet;
+
+namespace {
+
+const fs::path kRegressions = AUVNET_FUZZ_REGRESSIONS_DIR;
+
+// A folder of the test's own, emptied first.
+fs::path work_folder(const std::string& name) {
+  const fs::path folder = fs::temp_directory_path() / ("auvnet-fuzz-findings-" + name);
+  fs::remove_all(folder);
+  fs::create_directories(folder);
+  return folder;
+}
+
+// Writes `bytes` (from byte `skip` of a kept input: the fuzzer's selector byte is not the file's).
+fs::path write(const fs::path& file, const std::string& bytes, size_t skip = 0) {
+  std::ofstream(file, std::ios::binary) << bytes.substr(skip);
+  return file;
+}
+
+std::string read(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+}  // namespace
+
+// Debian's Assimp aborts the process on a failed internal assertion; the library turns it into an
+// error (lib/geometry/src/assimp_asserts.cpp).
+TEST(FuzzFindings, PlyThatTripsAssimpsAssertionIsRefusedNotAborted) {
+  const fs::path ply = kRegressions / "ply" / "assimp-assertion-aborts.ply";
+  const std::string message = message_of<geometry::GeometryError>([&] { geometry::load_mesh(ply); });
+  EXPECT_NE(message.find(ply.string()), std::string::npos) << message;
+  EXPECT_NE(message.find("Assimp's internal check"), std::string::npos) << message;
+}
+
+// Assimp's glTF reader reads from address 1 for a mimeType without '/' (gltf_checks.cpp).
+TEST(FuzzFindings, GlbImageMimeTypeWithoutSlashIsRefused) {
+  const fs::path glb = kRegressions / "gltf" / "mimetype-without-slash.glb";
+  const std::string message = message_of<geometry::GeometryError>([&] { geometry::load_mesh(glb); });
+  EXPECT_NE(message.find(glb.string()), std::string::npos) << message;
+  EXPECT_NE(message.find("mimeType \"headerpng\""), std::string::npos) << message;
+}
+
+// The same check in a one-file glTF, where the JSON is the whole file.
+TEST(FuzzFindings, GltfImageMimeTypeWithoutSlashIsRefused) {
+  const fs::path gltf = write(work_folder("gltf") / "image.gltf",
+                              R"({"asset":{"version":"2.0"},"images":[{"uri":"a.png"},{"mimeType":"png","bufferView":0}]})");
+  const std::string message = message_of<geometry::GeometryError>([&] { geometry::load_mesh(gltf); });
+  EXPECT_NE(message.find(gltf.string() + ": image 1 has the mimeType \"png\""), std::string::npos) << message;
+}
+
+// obj_face_centroids let std::stol's std::invalid_argument escape on a corner that is not a number.
+TEST(FuzzFindings, ObjFaceCornerThatIsNotANumberIsAnEvalError) {
+  const fs::path folder = work_folder("centroids");
+  const fs::path kept = write(folder / "kept.obj", read(kRegressions / "part_labels" / "obj-corner-not-a-number"), 1);
+  EXPECT_NE(message_of<eval::EvalError>([&] { eval::obj_face_centroids(kept); }).find(kept.string()), std::string::npos);
+  const fs::path obj = write(folder / "model.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 x 3\n");
+  EXPECT_EQ(message_of<eval::EvalError>([&] { eval::obj_face_centroids(obj); }),
+            obj.string() + ":5: face corner 'x' does not start with a vertex index");
+}
+
+// get<int>() wrapped 4294967296 to the valid label 0 (found reading the parser for the fuzzer).
+TEST(FuzzFindings, PartLabelBeyondIntIsRefusedNotWrapped) {
+  const fs::path json = write(work_folder("labels") / "parts.json",
+                              R"({"part_names": ["body", "glass"], "face_labels": [0, 1, 4294967296]})");
+  const std::string message = message_of<eval::EvalError>([&] { eval::read_part_labels(json); });
+  EXPECT_NE(message.find(json.string() + ": face_labels[2] = 4294967296 is not -1 or an index"), std::string::npos)
+      << message;
+}
+
+// run.json's values were taken by json's get<>(): a seed of -1 became 2^64 - 1, a float seed was
+// truncated, an epochs_scale of 0 or below was accepted.
+TEST(FuzzFindings, RunSettingsOfTheWrongRangeAreRefused) {
+  const std::string start = R"({"dataset": "/d", "preset": "p", )";
+  EXPECT_EQ(learn::parse_run_settings(start + R"("epochs_scale": 0.5, "seed": 7})", "run.json").seed, 7u);
+  EXPECT_EQ(message_of<learn::LearnError>([&] { learn::parse_run_settings(start + R"("epochs_scale": 1, "seed": -1})", "run.json"); }),
+            "run.json: 'seed' must be an integer from 0 to 2^64 - 1");
+  EXPECT_EQ(message_of<learn::LearnError>([&] { learn::parse_run_settings(start + R"("epochs_scale": 1, "seed": 1.5})", "run.json"); }),
+            "run.json: 'seed' must be an integer from 0 to 2^64 - 1");
+  EXPECT_EQ(message_of<learn::LearnError>([&] { learn::parse_run_settings(start + R"("epochs_scale": 0, "seed": 1})", "run.json"); }),
+            "run.json: 'epochs_scale' must be a positive number");
+}
+
+// An epoch of 1e300 went through get<int>(): a float-to-int conversion out of range, undefined
+// behaviour. Now a damaged line (refused before the last line, dropped as the last).
+TEST(FuzzFindings, LogEpochThatIsNotASmallIntegerIsADamagedLine) {
+  const std::string good = R"({"epoch": 0, "total": 1})" "\n";
+  EXPECT_EQ(learn::kept_log_lines(good + good, 5, "losses.jsonl", {}), good + good);
+  const std::string message = message_of<learn::LearnError>(
+      [&] { learn::kept_log_lines(std::string(R"({"epoch": 1e300})") + "\n" + good, 5, "losses.jsonl", {}); });
+  EXPECT_EQ(message, "losses.jsonl: line 1 is not a log entry ('epoch' is not an integer from 0 up)");
+  std::string warned;
+  EXPECT_EQ(learn::kept_log_lines(good + R"({"epoch": -3})" "\n", 5, "losses.jsonl",
+                                  [&](const std::string& w) { warned = w; }),
+            good);
+  EXPECT_NE(warned.find("its last line is incomplete"), std::string::npos);
+}
