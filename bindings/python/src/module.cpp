@@ -430,9 +430,12 @@ void bind_geometry(py::module_& m) {
 
   m.def(
       "simplify_and_bake",
-      [](const geo::Mesh& mesh, int target_faces, int texture_size, double detail_strength, int threads) {
+      [](const geo::Mesh& mesh, int target_faces, int texture_size, double detail_strength, double relative_alpha,
+         double relative_offset, int threads) {
         geo::SimplifyOptions options;
         options.target_faces = target_faces;
+        options.relative_alpha = relative_alpha;
+        options.relative_offset = relative_offset;
         options.texture_size = texture_size;
         options.detail_strength = detail_strength;
         options.threads = threads;
@@ -445,10 +448,13 @@ void bind_geometry(py::module_& m) {
                             "seconds"_a = result.times.total());
         return py::make_tuple(std::move(result.mesh), info);
       },
-      "mesh"_a, "target_faces"_a = 20000, "texture_size"_a = 1024, "detail_strength"_a = 0.5, "threads"_a = 0,
+      "mesh"_a, "target_faces"_a = 20000, "texture_size"_a = 1024, "detail_strength"_a = 0.5,
+      "relative_alpha"_a = 150.0, "relative_offset"_a = 1500.0, "threads"_a = 0,
       "The paper's training-set preparation: alpha-wrapped into one closed 2-manifold surface, simplified to at "
       "most `target_faces` faces, given a fresh atlas (texture_size^2) whose texture carries the original's colours "
-      "and, as shading, the detail removed. Returns (mesh, info) with info's wrap_faces, charts and seconds.");
+      "and, as shading, the detail removed. The wrap follows cavities wider than d / relative_alpha and sits about "
+      "d / relative_offset outside (d: the bounding-box diagonal). Returns (mesh, info) with info's wrap_faces, "
+      "charts and seconds.");
 }
 
 void bind_datasets(py::module_& m) {

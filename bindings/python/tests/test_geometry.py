@@ -43,7 +43,7 @@ class SameAsAuvPreprocess(unittest.TestCase):
     def test_another_seed_other_points(self):
         mesh, _ = auvnet.normalise(auvnet.load_mesh(CAR), up="z", front="y")
         other = auvnet.sample_surface(mesh, 2000, seed=self.seed + 1)
-        self.assertFalse(np.array_equal(other.points, self.stored["vertices"]))
+        self.assertFalse(np.array_equal(other.points, self.cloud.points))
 
     def test_voxels_neighbours_prior(self):
         np.testing.assert_array_equal(auvnet.voxelize(self.cloud, 16), self.stored["voxel_color"])
@@ -99,6 +99,24 @@ class Meshes(unittest.TestCase):
         np.testing.assert_allclose((mesh.V.max(axis=0) + mesh.V.min(axis=0)) / 2, 0, atol=1e-12)
         moved = (transform @ np.c_[self.mesh.V, np.ones(4)].T).T[:, :3]
         np.testing.assert_allclose(moved, mesh.V)
+
+    def test_simplify_and_bake_makes_a_closed_textured_mesh(self):
+        # A textured unit cube of 12 triangles (each side's square mapped onto the whole image).
+        corners = np.array([[x, y, z] for x in (0, 1) for y in (0, 1) for z in (0, 1)], dtype=np.float64)
+        sides = [(0, 1, 3, 2), (4, 6, 7, 5), (0, 4, 5, 1), (2, 3, 7, 6), (0, 2, 6, 4), (1, 5, 7, 3)]
+        faces = [[a, b, c] for a, b, c, d in sides] + [[a, c, d] for a, b, c, d in sides]
+        uv_faces = [[0, 1, 2]] * 6 + [[0, 2, 3]] * 6
+        cube = auvnet.Mesh(corners, faces, [[0, 0], [1, 0], [1, 1], [0, 1]], uv_faces, texture=self.image)
+        # A coarse wrap (d / 10), so that it takes a fraction of a second.
+        simple, info = auvnet.simplify_and_bake(cube, target_faces=200, texture_size=64, relative_alpha=10,
+                                                relative_offset=100, threads=1)
+        self.assertLessEqual(len(simple.F), 200)
+        self.assertGreater(info["wrap_faces"], 0)
+        self.assertEqual(simple.materials[0].texture.shape, (64, 64, 4))
+        self.assertTrue(simple.has_uvs)
+        # Closed: every edge is shared by exactly two faces.
+        edges = np.sort(simple.F[:, [0, 1, 1, 2, 2, 0]].reshape(-1, 2), axis=1)
+        self.assertTrue((np.unique(edges, axis=0, return_counts=True)[1] == 2).all())
 
     def test_point_cloud_from_arrays(self):
         cloud = auvnet.PointCloud(np.zeros((5, 3)), np.tile([0.0, 1.0, 0.0], (5, 1)))
