@@ -159,13 +159,18 @@ PY
 export-killed)
   # A killed export leaves its unfinished folder under a temporary name (a dead writer's): the next
   # export removes it and says so, and only complete folders stand under the shapes' names.
-  cp -r "$WORK/export" "$WORK/$CASE/export"
+  # A killed export may also leave the chart frames' temporary file in the run folder.
+  cp -r "$WORK/export" "$WORK/$CASE/export" && cp -r "$WORK/run" "$WORK/$CASE/run"
   (exit 0) & dead=$!; wait $dead
   mkdir -p "$WORK/$CASE/export/.M8.tmp$dead-0" && echo "half" >"$WORK/$CASE/export/.M8.tmp$dead-0/model.obj"
-  run export $EXPORT --run "$WORK/run" --out "$WORK/$CASE/export" --size 32 --threads 1 --shapes M8
+  echo '{"charts": [' >"$WORK/$CASE/run/.chart_frames.json.tmp$dead-0"
+  run export $EXPORT --run "$WORK/$CASE/run" --out "$WORK/$CASE/export" --size 32 --threads 1 --shapes M8
   [ "$status" -eq 0 ] || fail "exit status $status"
   grep -q "removed .*\.M8\.tmp$dead-0, left by an export that did not finish" "$WORK/$CASE/export.out" || fail "not reported"
+  grep -q "removed .*\.chart_frames\.json\.tmp$dead-0, left by a process that was killed" "$WORK/$CASE/export.out" ||
+    fail "the chart frames' temporary file: not reported"
   no_temporaries "$WORK/$CASE/export"
+  no_temporaries "$WORK/$CASE/run"
   for f in model.obj model.mtl model_atlas.obj atlas.png model.glb chart-0.png chart-1.png; do
     [ -f "$WORK/$CASE/export/M8/$f" ] || fail "M8/$f missing"
   done

@@ -39,6 +39,11 @@ std::vector<ExportedShapeReport> export_run(const ExportOptions& options, const 
     }
     entries = chosen;
   }
+  // A killed export may have left the chart frames' temporary file in the run folder, which only
+  // auv-fit --resume cleaned (a finished run is never resumed). Only dead writers' files go.
+  for (const fs::path& stale : geometry::remove_stale_temporaries(options.run)) {
+    say("removed " + stale.string() + ", left by a process that was killed while writing it");
+  }
   if (!fs::exists(chart_frames_file(options.run))) say("fitting the chart frames on " + mapper.dataset().string());
   const ChartFrames frames = run_chart_frames(mapper, options.run);
 
