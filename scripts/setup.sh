@@ -25,6 +25,9 @@ PACKAGES=(
   # fuzzing (fuzz/, issue 21): libFuzzer, AddressSanitizer and UBSan come with clang-16's runtime
   # (Debian's default clang is 14)
   clang-16 libclang-rt-16-dev
+  # the results pages (lib/texture/results_page.h) are tested in headless Chromium
+  # (tests/viewer); the viewer they embed is vendored (third_party/model-viewer)
+  chromium
 )
 # Khronos's glTF validator (npm, below) checks every GLB the tools write. The machine image ships
 # its own Node.js and npm, which conflict with Debian's npm package: take Debian's only where
