@@ -142,3 +142,11 @@ gtest_discover_tests(eval_tests DISCOVERY_TIMEOUT 60)
 
 # Reliability (issue 21): bad inputs, damaged and interrupted runs, valid output files.
 add_subdirectory(reliability)
+
+# The results pages (issue 24) in headless Chromium, on the tiny run that reliability_cli_setup fits
+# (tests/viewer/page_in_browser.sh); skipped where chromium or node is missing.
+add_test(NAME results_page_in_browser
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viewer/page_in_browser.sh ${PROJECT_BINARY_DIR}/apps
+          ${CMAKE_CURRENT_BINARY_DIR}/reliability/cli/run ${CMAKE_CURRENT_BINARY_DIR}/viewer)
+set_tests_properties(results_page_in_browser PROPERTIES FIXTURES_REQUIRED reliability_cli SKIP_RETURN_CODE 77
+  TIMEOUT 300)

@@ -1,5 +1,5 @@
 // auv-export: a run's aligned UVs and textures for every shape of a dataset, as OBJ/MTL + PNG per
-// chart, an atlas OBJ and a GLB per shape.
+// chart, an atlas OBJ and a GLB per shape; OUT/index.html shows them in a browser.
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "auvnet/texture/export_run.h"
+#include "auvnet/texture/results_page.h"
 #include "progress_bar.h"
 #include "cli_errors.h"
 
@@ -63,8 +64,11 @@ int main(int argc, char** argv) {
     };
     const auto reports = texture::export_run(options, callbacks);
     if (bar) bar->finish();
+    // The page shows every shape in the folder, those of earlier exports into it too.
+    texture::write_results_page(options.out / "index.html", texture::export_page(options.out));
     const auto failed = std::count_if(reports.begin(), reports.end(), [](const auto& r) { return !r.failure.empty(); });
-    std::printf("exported %zu shapes into %s\n", reports.size() - static_cast<size_t>(failed), options.out.c_str());
+    std::printf("exported %zu shapes into %s (open %s in a browser)\n", reports.size() - static_cast<size_t>(failed),
+                options.out.c_str(), (options.out / "index.html").c_str());
     if (failed > 0) std::fprintf(stderr, "%zu shapes not exported (see above)\n", static_cast<size_t>(failed));
     return failed > 0 ? 1 : 0;
   });

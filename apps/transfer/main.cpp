@@ -15,6 +15,7 @@
 #include "auvnet/learn/cpu_allocator.h"
 #include "auvnet/texture/new_shapes.h"
 #include "auvnet/texture/render.h"
+#include "auvnet/texture/results_page.h"
 #include "auvnet/texture/transfer.h"
 #include "cli_errors.h"
 
@@ -60,7 +61,15 @@ void write_transfer(const fs::path& exports, const std::vector<std::string>& geo
   auvnet::geometry::write_obj(out / "transfer.obj", hybrids);
   auvnet::geometry::write_glb(out / "transfer.glb", hybrids);
   auvnet::geometry::write_text_atomically(out / "transfer.png", std::string(png.begin(), png.end()));
-  spdlog::info("{} x {} hybrids: {}", geometries.size(), textures.size(), (out / "transfer.{obj,glb,png}").string());
+  texture::ResultsPage page;
+  page.title = "Transfer: " + std::to_string(geometries.size()) + " x " + std::to_string(textures.size()) + " hybrids";
+  page.exports = exports;
+  page.grid_geometries = geometries;
+  page.grid_textures = textures;
+  page.images.push_back({"transfer.png: the same grid rendered", out / "transfer.png"});
+  texture::write_results_page(out / "index.html", page);
+  spdlog::info("{} x {} hybrids: {}, to look at: {}", geometries.size(), textures.size(),
+               (out / "transfer.{obj,glb,png}").string(), (out / "index.html").string());
 }
 
 }  // namespace
@@ -68,7 +77,8 @@ void write_transfer(const fs::path& exports, const std::vector<std::string>& geo
 int main(int argc, char** argv) {
   CLI::App app{"Texture transfer: exported geometries given chosen shapes' aligned textures. Writes "
                "OUT/transfer.obj (+ .mtl, PNGs) and OUT/transfer.glb with the hybrids in a grid (row: geometry, "
-               "column: texture), and OUT/transfer.png, a rendered sheet of them. With --fit, new meshes are "
+               "column: texture), OUT/transfer.png, a rendered sheet of them, and OUT/index.html, a page of turnable "
+               "views of them. With --fit, new meshes are "
                "first fitted to a run and exported (OUT/dataset, OUT/fit, EXPORTS/NAME) and are the geometries."};
   fs::path exports, out;
   std::string up, front;

@@ -12,13 +12,22 @@ add_library(auvnet_texture SHARED
   src/export_run.cpp
   src/fold_free.cpp
   src/new_shapes.cpp
+  src/page_assets.cpp
   src/render.cpp
+  src/results_page.cpp
   src/round_trip.cpp
   src/seams.cpp
   src/surface_mapper.cpp
   src/transfer.cpp
 )
 add_library(auvnet::texture ALIAS auvnet_texture)
+# The results page's viewer and script are assembled into the library (page_assets.cpp, .incbin):
+# the file is rebuilt when they change, and kept out of the unity batches so only it is.
+set(AUVNET_MODEL_VIEWER_JS ${PROJECT_SOURCE_DIR}/third_party/model-viewer/model-viewer-umd.min.js)
+set(AUVNET_RESULTS_PAGE_JS ${CMAKE_CURRENT_SOURCE_DIR}/src/results_page.js)
+set_source_files_properties(src/page_assets.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON
+  OBJECT_DEPENDS "${AUVNET_MODEL_VIEWER_JS};${AUVNET_RESULTS_PAGE_JS}"
+  COMPILE_DEFINITIONS "AUVNET_MODEL_VIEWER_JS=\"${AUVNET_MODEL_VIEWER_JS}\";AUVNET_RESULTS_PAGE_JS=\"${AUVNET_RESULTS_PAGE_JS}\"")
 set_target_properties(auvnet_texture PROPERTIES EXPORT_NAME texture
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
 target_include_directories(auvnet_texture PUBLIC

@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# The results pages in a real browser (issue 24): auv-export and auv-transfer on the tiny run of
+# tests/reliability (two sample cars; its setup fixture fits it) write their index.html, and
+# headless Chromium opens each from the file system (view_page.js): no error logged, every view
+# drew a car, and with the transfer table each hybrid wears its texture's colours. Screenshots
+# stay in WORK. Skips (exit 77) where chromium or node is missing.
+#
+# usage: page_in_browser.sh APPS_DIR TINY_RUN WORK
+set -uo pipefail
+apps=$1 run=$2 work=$3
+here=$(cd "$(dirname "$0")" && pwd)
+chromium=${CHROMIUM:-$(command -v chromium || true)}
+if [[ -z $chromium ]] || ! command -v node >/dev/null; then
+  echo "SKIP: needs chromium and node (scripts/setup.sh installs them)"
+  exit 77
+fi
+[[ -f $run/checkpoint.pt ]] || { echo "no tiny run in $run (the reliability_cli_setup fixture makes it)"; exit 1; }
+rm -rf "$work" && mkdir -p "$work"
+fail() { echo "FAIL: $*"; exit 1; }
+
+"$apps/export/auv-export" --run "$run" --out "$work/export" --size 64 --threads 1 >"$work/export.log" 2>&1 ||
+  fail "auv-export: $(cat "$work/export.log")"
+"$apps/transfer/auv-transfer" --exports "$work/export" --grid 2 --cell 64 --out "$work/transfer" \
+  >"$work/transfer.log" 2>&1 || fail "auv-transfer: $(cat "$work/transfer.log")"
+for page in export transfer; do
+  [[ -f $work/$page/index.html ]] || fail "auv-$page wrote no $work/$page/index.html"
+done
+grep -q 'data-geometry="M8"' "$work/export/index.html" || fail "the export page has no view of M8"
+
+node "$here/view_page.js" "$work/export/index.html" "$work/export.png" --chromium "$chromium" ||
+  fail "the export page (screenshot: $work/export.png)"
+node "$here/view_page.js" "$work/transfer/index.html" "$work/transfer.png" --chromium "$chromium" --check-transfer ||
+  fail "the transfer page (screenshot: $work/transfer.png)"
+echo "both pages drew every view: $work/export.png, $work/transfer.png"
