@@ -123,7 +123,8 @@ TEST(NewShapes, ATrainingShapeFittedAgainLandsWhereTheTrainingShapeDoes) {
   const geo::ShapeRecord tall = geo::read_shape(geo::shape_file(dir / "data", "tall"));
   EXPECT_TRUE(again.transform.isApprox(trained.transform, 1e-12));  // normalised alike
 
-  // The fit's encoder: the code of the mesh again next to the training shape's.
+  // The fit's encoder: the code of the mesh again next to the training shape's. (Not next to the
+  // run's code of it: one epoch moves the tiny run's codes by more than the two boxes' apart.)
   learn::TrainedModel model = learn::load_trained_model(fit);
   torch::NoGradGuard no_grad;
   const auto code = [&](const geo::ShapeRecord& record) { return model.model->encode(learn::to_training_shape(record).voxels).z; };
@@ -132,6 +133,12 @@ TEST(NewShapes, ATrainingShapeFittedAgainLandsWhereTheTrainingShapeDoes) {
 
   // The training shape's points through the fit under each code, in the run's chart frames.
   const texture::ChartFrames frames = texture::read_chart_frames(texture::chart_frames_file(fit));
+  const texture::ChartFrames run_frames = texture::run_chart_frames(texture::SurfaceMapper(run), run);
+  ASSERT_EQ(frames.charts(), run_frames.charts());
+  for (int k = 0; k < frames.charts(); ++k) {  // the run's frames, not ones of the fit's own
+    EXPECT_EQ(frames.lo[k], run_frames.lo[k]) << k;
+    EXPECT_EQ(frames.hi[k], run_frames.hi[k]) << k;
+  }
   const Eigen::MatrixXd points = trained.cloud.points.cast<double>(), normals = trained.cloud.normals.cast<double>();
   const texture::SurfaceMapper fitted(fit);
   const auto in_texture = [&](const geo::ShapeRecord& record) {
