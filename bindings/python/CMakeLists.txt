@@ -4,9 +4,10 @@
 # by default), skipped with a note otherwise.
 
 # Debian's python3 (it has python3-numpy), not another interpreter that happens to be first on PATH;
-# -DPython3_EXECUTABLE=... chooses another.
+# -DPython3_EXECUTABLE=... chooses another. Cached, so that scripts/readme_check.sh runs the
+# README's Python with the same interpreter.
 if(NOT Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
-  set(Python3_EXECUTABLE /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python interpreter the bindings are built for")
 endif()
 find_package(Python3 COMPONENTS Interpreter Development.Module)
 if(Python3_FOUND)

@@ -7,10 +7,12 @@
 //   fit.cpp     training and the run's preset (the one file that includes LibTorch's headers)
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
 
 #include <filesystem>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <opencv2/core.hpp>
 #include <string>
 #include <utility>
@@ -58,14 +60,17 @@ class CallbackErrors {
   std::shared_ptr<py::error_already_set> error_;
 };
 
-// `callback` (a Python callable or None) as a std::function that the library can call from any of
-// its threads; None gives an empty function, so the library skips the call. The function holds a
-// pointer, not a reference count: the library copies it without the GIL, and `callback` (an
-// argument of the binding) outlives the library call.
+// A callback argument: a Python callable, or None (Optional[Callable] in the signatures).
+using Callback = std::optional<py::function>;
+
+// `callback` as a std::function that the library can call from any of its threads; None gives an
+// empty function, so the library skips the call. The function holds a pointer, not a reference
+// count: the library copies it without the GIL, and `callback` (an argument of the binding)
+// outlives the library call.
 template <typename... Args>
-std::function<void(Args...)> python_callback(const py::object& callback, CallbackErrors& errors) {
-  if (callback.is_none()) return {};
-  return [call = &callback, errors = &errors](Args... args) { errors->run([&] { (*call)(args...); }); };
+std::function<void(Args...)> python_callback(const Callback& callback, CallbackErrors& errors) {
+  if (!callback) return {};
+  return [call = &*callback, errors = &errors](Args... args) { errors->run([&] { (*call)(args...); }); };
 }
 
 // The side of the voxel grid the run's model encodes (its preset's [model] voxel_resolution).

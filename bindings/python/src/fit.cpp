@@ -35,7 +35,7 @@ py::dict epoch_dict(const learn::EpochReport& r) {
 
 std::string fit(const std::optional<fs::path>& dataset, const std::optional<std::string>& preset, const fs::path& out,
                 double epochs_scale, std::uint64_t seed, bool resume, int threads, const std::string& device,
-                const py::object& on_epoch, const py::object& on_step, const py::object& message) {
+                const Callback& on_epoch, const Callback& on_step, const Callback& message) {
   learn::FitOptions options;
   if (dataset) options.dataset = *dataset;
   if (preset) options.preset = *preset;
@@ -58,8 +58,8 @@ std::string fit(const std::optional<fs::path>& dataset, const std::optional<std:
   learn::FitCallbacks callbacks;
   callbacks.message = python_callback<const std::string&>(message, errors);
   callbacks.on_step = python_callback<int, int, int, int>(on_step, errors);
-  if (!on_epoch.is_none()) {
-    callbacks.on_epoch = [&](const learn::EpochReport& r) { errors.run([&] { on_epoch(epoch_dict(r)); }); };
+  if (on_epoch) {
+    callbacks.on_epoch = [&](const learn::EpochReport& r) { errors.run([&] { (*on_epoch)(epoch_dict(r)); }); };
   }
   // Between steps: a failed callback, or a signal whose Python handler raises (Ctrl-C's
   // KeyboardInterrupt), stops the run; fit writes the checkpoint before it returns.

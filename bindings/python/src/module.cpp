@@ -185,7 +185,7 @@ py::dict shape_result(const geo::ShapeResult& r) {
 }
 
 py::list preprocess(const fs::path& input, const fs::path& output, const std::optional<std::string>& preset, int jobs,
-                    const std::string& shard, const py::object& on_shape, const py::kwargs& settings) {
+                    const std::string& shard, const Callback& on_shape, const py::kwargs& settings) {
   const geo::PreprocessSettings s = preprocess_settings(preset, settings);
   if (jobs < 1) throw geo::GeometryError("preprocess: jobs must be at least 1, got " + std::to_string(jobs));
   CallbackErrors errors;
@@ -196,7 +196,7 @@ py::list preprocess(const fs::path& input, const fs::path& output, const std::op
     size_t done = 0;
     results = geo::preprocess_batch(shapes, output, s, jobs, [&](const geo::ShapeResult& r) {
       ++done;  // on_done is called one shape at a time
-      if (!on_shape.is_none()) errors.run([&] { on_shape(shape_result(r), done, shapes.size()); });
+      if (on_shape) errors.run([&] { (*on_shape)(shape_result(r), done, shapes.size()); });
     });
   }
   errors.rethrow();

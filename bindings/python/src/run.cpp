@@ -143,7 +143,7 @@ py::object evaluate(const fs::path& run, const std::optional<fs::path>& dataset,
                     const std::string& labels_name, const std::vector<std::string>& exemplars, int exemplar_count,
                     const std::vector<std::string>& shapes, int points, std::uint64_t seed, int label_size,
                     int overlap_resolution, double overlap_distance, bool raw_uv, int threads,
-                    const std::optional<fs::path>& images, const py::object& on_shape, const py::object& message) {
+                    const std::optional<fs::path>& images, const Callback& on_shape, const Callback& message) {
   eval::EvalOptions options;
   options.run = run;
   if (dataset) options.dataset = *dataset;
