@@ -1,5 +1,6 @@
 """preprocess() and Dataset: the same dataset as auv-preprocess, progress, errors."""
 
+import json
 import os
 import shutil
 import unittest
@@ -18,12 +19,16 @@ class SameAsAuvPreprocess(unittest.TestCase):
 
     @classmethod
     def setUpClass(cls):
+        cls.tools = auvnet.Dataset.open(os.path.join(support.TINY, "data"))
+        # The counts the tools were given on their command line (the rest is the preset's).
+        made = json.loads(cls.tools.attributes("ATT")["settings"])
+        cls.counts = {"points": made["points"], "voxel_resolution": made["voxel_resolution"]}
         cls.output = os.path.join(support.scratch("datasets"), "data")
         cls.progress = []
-        cls.results = auvnet.preprocess(INPUT, cls.output, preset=PRESET, points=3000, voxel_resolution=16,
+        cls.results = auvnet.preprocess(INPUT, cls.output, preset=PRESET, **cls.counts,
                                         on_shape=lambda result, done, total: cls.progress.append((result["name"], done,
                                                                                                   total)))
-        cls.ours, cls.tools = auvnet.Dataset(cls.output), auvnet.Dataset.open(os.path.join(support.TINY, "data"))
+        cls.ours = auvnet.Dataset(cls.output)
 
     def test_every_array_is_the_tools(self):
         self.assertEqual(self.ours.shapes, ["ATT", "M8"])
@@ -41,7 +46,7 @@ class SameAsAuvPreprocess(unittest.TestCase):
                          else [("ATT", 2, 2), ("M8", 1, 2)])
         self.assertEqual([r["outcome"] for r in self.results], ["processed", "processed"])
         # Run again: both shapes are complete with the same settings.
-        again = auvnet.preprocess(INPUT, self.output, preset=PRESET, points=3000, voxel_resolution=16)
+        again = auvnet.preprocess(INPUT, self.output, preset=PRESET, **self.counts)
         self.assertEqual([r["outcome"] for r in again], ["skipped", "skipped"])
 
     def test_dataset_reading(self):

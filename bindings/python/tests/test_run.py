@@ -12,7 +12,7 @@ import auvnet
 import support
 
 RUN = os.path.join(support.TINY, "run")
-EXPORT = os.path.join(support.TINY, "export")  # auv-export --size 64, fold-free charts
+EXPORT = os.path.join(support.TINY, "export")  # auv-export (--size 64), fold-free charts
 
 
 def chart_of_material(material):
@@ -35,7 +35,8 @@ class MapsAndExports(unittest.TestCase):
         self.assertEqual(os.path.realpath(self.trained.dataset), os.path.realpath(os.path.join(support.TINY, "data")))
 
     def test_export_is_the_tools(self):
-        folder = self.trained.export("ATT", os.path.join(self.folder, "export"), size=64)
+        size = auvnet.load_mesh(os.path.join(EXPORT, "ATT", "model.obj")).materials[0].texture.shape[0]
+        folder = self.trained.export("ATT", os.path.join(self.folder, "export"), size=size)
         self.assertEqual(folder, os.path.join(self.folder, "export", "ATT"))
         for name in ("model.obj", "chart-0.png", "chart-1.png", "atlas.png", "model.glb"):
             self.assertTrue(filecmp.cmp(os.path.join(folder, name), os.path.join(EXPORT, "ATT", name), shallow=False),
