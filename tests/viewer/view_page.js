@@ -62,9 +62,21 @@ function finish(status) {
   if (finished) return;
   finished = true;
   for (const p of problems) console.error('view_page: ' + p);
+  process.exitCode = status;
+  // The profile is removed once the browser has gone (a live one still writes into it); a failure
+  // to remove it is reported but never hides the status.
+  const cleanUp = () => {
+    try {
+      fs.rmSync(profile, {recursive: true, force: true, maxRetries: 5});
+    } catch (error) {
+      console.error('view_page: could not remove ' + profile + ': ' + error.message);
+    }
+    process.exit(status);
+  };
+  if (browser.exitCode !== null || browser.signalCode !== null) return cleanUp();
+  browser.once('exit', cleanUp);
   browser.kill('SIGKILL');
-  fs.rmSync(profile, {recursive: true, force: true});
-  process.exit(status);
+  setTimeout(cleanUp, 5000).unref();
 }
 browser.on('error', (error) => {
   problems.push('cannot start ' + chromium + ': ' + error.message);
