@@ -1,6 +1,6 @@
 """The Python of the READMEs runs as written: the session of README.md and the cells of
 bindings/python/README.md, from a scratch folder laid out as after the main README's commands
-(data/ the checkout's, out/run, out/export and out/cars the tools' tiny run)."""
+(data/ the checkout's; out/run and out/export the tools' tiny run)."""
 
 import os
 import re
@@ -22,8 +22,8 @@ class ReadmeSessions(unittest.TestCase):
         folder = support.scratch(name)
         os.symlink(os.path.join(support.SOURCE, "data"), os.path.join(folder, "data"))
         os.makedirs(os.path.join(folder, "out"))
-        for made, tiny in (("run", "run"), ("export", "export"), ("cars", "data")):
-            os.symlink(os.path.join(support.TINY, tiny), os.path.join(folder, "out", made))
+        for made in ("run", "export"):
+            os.symlink(os.path.join(support.TINY, made), os.path.join(folder, "out", made))
         done = subprocess.run([sys.executable, "-c", code], cwd=folder, capture_output=True, text=True)
         self.assertEqual(done.returncode, 0, f"{name}:\n{code}\n{done.stdout}\n{done.stderr}")
         return folder, done.stdout
