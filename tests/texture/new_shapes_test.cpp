@@ -33,6 +33,17 @@ Eigen::Vector3d normalised_direction(const fs::path& file, const Eigen::Vector3d
   return (geo::read_shape(file).transform.topLeftCorner<3, 3>() * axis).normalized();
 }
 
+// One epoch's fit of `mesh` to `run` into `out`, with small chart images.
+texture::NewShapesOptions one_epoch_fit(const fs::path& run, const fs::path& mesh, const fs::path& out) {
+  texture::NewShapesOptions fitting;
+  fitting.meshes = {mesh};
+  fitting.run = run;
+  fitting.out = out;
+  fitting.epochs = 1;
+  fitting.texture.size = 32;
+  return fitting;
+}
+
 }  // namespace
 
 TEST(TransferNames, AnUnexportedNameIsReportedWithTheExportedOnes) {
@@ -83,12 +94,7 @@ TEST(NewShapes, NamesAreCheckedBeforeTheChartFramesAndNewMeshesKeepTheAxesGiven)
   // A box written with +z as its front (and +y up): given those axes, its +z lands where the
   // training shapes' +x (their front) does.
   auvnet::test::write_plain_obj(dir / "new/deep.obj", auvnet::test::box({0, 0, 0}, {1, 1, 3}));
-  texture::NewShapesOptions fitting;
-  fitting.meshes = {dir / "new/deep.obj"};
-  fitting.run = run;
-  fitting.out = dir / "new-fit";
-  fitting.epochs = 1;
-  fitting.texture.size = 32;
+  texture::NewShapesOptions fitting = one_epoch_fit(run, dir / "new/deep.obj", dir / "new-fit");
   fitting.source = geo::make_frame("+y", "+z");
   const texture::NewShapesReport report = texture::fit_new_shapes(fitting, {});
   ASSERT_EQ(report.names, std::vector<std::string>{"deep"});
@@ -109,12 +115,7 @@ TEST(NewShapes, ATrainingShapeFittedAgainLandsWhereTheTrainingShapeDoes) {
   const fs::path run = auvnet::test::fit_tiny_run(dir);
   fs::create_directories(dir / "new");
   fs::copy_file(dir / "in/long.obj", dir / "new/long-again.obj");
-  texture::NewShapesOptions fitting;
-  fitting.meshes = {dir / "new/long-again.obj"};
-  fitting.run = run;
-  fitting.out = dir / "new-fit";
-  fitting.epochs = 1;
-  fitting.texture.size = 32;
+  const texture::NewShapesOptions fitting = one_epoch_fit(run, dir / "new/long-again.obj", dir / "new-fit");
   ASSERT_EQ(texture::fit_new_shapes(fitting, {}).names, std::vector<std::string>{"long-again"});
   const fs::path fit = fitting.out / "fit";
 
