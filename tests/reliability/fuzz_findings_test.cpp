@@ -70,6 +70,22 @@ TEST(FuzzFindings, GltfImageMimeTypeWithoutSlashIsRefused) {
   EXPECT_NE(message.find(gltf.string() + ": image 1 has the mimeType \"png\""), std::string::npos) << message;
 }
 
+// The OBJ check compared a cut last face with the face before it, and took std::out_of_range
+// when there was none (the file's only face cut short).
+TEST(FuzzFindings, ObjWhoseOnlyFaceIsCutShortIsRefused) {
+  const fs::path obj = write(work_folder("obj") / "cut.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1/1 2/");
+  const std::string message = message_of<geometry::GeometryError>([&] { geometry::load_mesh(obj); });
+  EXPECT_EQ(message, obj.string() + ": line 4: the file ends inside a face (cut short?): 'f 1/1 2/'");
+}
+
+// Assimp's JSON parser takes invalid UTF-8, which the mimeType check could not read: such a GLB
+// reached the same crash (fuzz/regressions/gltf/invalid-utf8-json.glb).
+TEST(FuzzFindings, GlbWithInvalidJsonIsRefused) {
+  const fs::path glb = kRegressions / "gltf" / "invalid-utf8-json.glb";
+  const std::string message = message_of<geometry::GeometryError>([&] { geometry::load_mesh(glb); });
+  EXPECT_NE(message.find(glb.string() + ": its glTF JSON is not valid"), std::string::npos) << message;
+}
+
 // obj_face_centroids let std::stol's std::invalid_argument escape on a corner that is not a number.
 TEST(FuzzFindings, ObjFaceCornerThatIsNotANumberIsAnEvalError) {
   const fs::path folder = work_folder("centroids");

@@ -35,7 +35,20 @@ void check_gltf_json(const fs::path& gltf) {
   std::ifstream in(gltf, std::ios::binary);
   if (!in) throw GeometryError(gltf.string() + ": cannot read");
   const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const nlohmann::json document = nlohmann::json::parse(json_text(bytes), nullptr, /*allow_exceptions=*/false);
+  const std::string text = json_text(bytes);
+  nlohmann::json document;
+  try {
+    document = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::exception& e) {
+    // Bytes that are no glTF at all are left to Assimp ("no suitable reader"). JSON that Assimp's
+    // lenient parser would still take (invalid UTF-8, fuzz/regressions/gltf) escapes the checks
+    // below, so it is refused: the glTF specification requires valid UTF-8 JSON.
+    const size_t first = text.find_first_not_of(" \t\r\n");
+    if (bytes.compare(0, 4, "glTF") == 0 || (first != std::string::npos && text[first] == '{')) {
+      throw GeometryError(gltf.string() + ": its glTF JSON is not valid (" + e.what() + ")");
+    }
+    return;
+  }
   if (!document.is_object() || !document.contains("images") || !document["images"].is_array()) return;
   const nlohmann::json& images = document["images"];
   for (size_t i = 0; i < images.size(); ++i) {

@@ -7,8 +7,9 @@
 namespace auvnet::geometry {
 
 // Reads the glTF JSON (a .gltf file, or a .glb's JSON chunk). Throws GeometryError naming the
-// file when an image's mimeType is not a "type/subtype" string. A file whose JSON cannot be found
-// or parsed is left to Assimp, which refuses it with its own message.
+// file when that JSON is not valid (Assimp's parser takes invalid UTF-8, and the check below
+// would not see what it reads) or when an image's mimeType is not a "type/subtype" string. Bytes
+// that are neither a GLB nor a JSON object are left to Assimp, which refuses them itself.
 void check_gltf_json(const std::filesystem::path& gltf);
 
 }  // namespace auvnet::geometry

@@ -28,6 +28,7 @@ bool starts_with_keyword(const std::string& line, const char* keyword) {
 // The corners of a face line ("f 1/2/3 4/5/6 ..."), each as its slash pattern: "n/n/n", "n//n" ...
 // An empty index ("3/" where the others say "3/7") shows as a pattern of its own.
 std::vector<std::string> corner_patterns(const std::string& face) {
+  if (face.size() < 2) return {};  // no face before a file's only face (fuzz/regressions/obj)
   std::istringstream words(face.substr(2));
   std::vector<std::string> patterns;
   for (std::string corner; words >> corner;) {
