@@ -3,11 +3,14 @@
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 
 #include "auvnet/eval/eval_run.h"
 #include "auvnet/geometry/atomic_file.h"
+#include "auvnet/texture/results_page.h"
 #include "progress_bar.h"
 #include "cli_errors.h"
 
@@ -72,6 +75,17 @@ int main(int argc, char** argv) {
     std::printf("\n%s", markdown.c_str());
     if (!json_out.empty()) eval::write_report_json(json_out, report);
     if (!markdown_out.empty()) auvnet::geometry::write_text_atomically(markdown_out, markdown);
+    if (!options.images.empty()) {
+      // The label images and diagnosis sheets, by name, on a page beside them.
+      auvnet::texture::ResultsPage page;
+      page.title = "auv-eval: label images and diagnoses";
+      for (const auto& entry : std::filesystem::directory_iterator(options.images)) {
+        if (entry.path().extension() == ".png") page.images.push_back({entry.path().stem().string(), entry.path()});
+      }
+      std::sort(page.images.begin(), page.images.end(), [](const auto& a, const auto& b) { return a.file < b.file; });
+      auvnet::texture::write_results_page(options.images / "index.html", page);
+      std::printf("images: %s\n", (options.images / "index.html").c_str());
+    }
     return 0;
   });
 }

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
-# The results pages in a real browser (issue 24): auv-export and auv-transfer on the tiny run of
-# tests/reliability (two sample cars; its setup fixture fits it) write their index.html, and
+# The results pages in a real browser (issue 24): auv-export, auv-transfer and auv-eval --images on
+# the tiny run of tests/reliability (two sample cars; its setup fixture fits it) write their index.html, and
 # headless Chromium opens each from the file system (view_page.js): no error logged, every view
-# drew a car, and with the transfer table each hybrid wears its texture's colours. Screenshots
+# drew a car, every image loaded, and each hybrid of the transfer table wears its texture's colours. Screenshots
 # stay in WORK. Skips (exit 77) where chromium or node is missing.
 #
 # usage: page_in_browser.sh APPS_DIR TINY_RUN WORK
@@ -22,13 +22,19 @@ fail() { echo "FAIL: $*"; exit 1; }
   fail "auv-export: $(cat "$work/export.log")"
 "$apps/transfer/auv-transfer" --exports "$work/export" --grid 2 --cell 64 --out "$work/transfer" \
   >"$work/transfer.log" 2>&1 || fail "auv-transfer: $(cat "$work/transfer.log")"
-for page in export transfer; do
+# auv-eval's label images (the sample cars' parts.json) on a page of their own.
+"$apps/eval/auv-eval" --run "$run" --points 2000 --images "$work/eval" --threads 1 >"$work/eval.log" 2>&1 ||
+  fail "auv-eval: $(cat "$work/eval.log")"
+for page in export transfer eval; do
   [[ -f $work/$page/index.html ]] || fail "auv-$page wrote no $work/$page/index.html"
 done
+grep -q 'M8-learned-chart-0.png' "$work/eval/index.html" || fail "the eval page does not show M8's label images"
 grep -q 'data-geometry="M8"' "$work/export/index.html" || fail "the export page has no view of M8"
 
 node "$here/view_page.js" "$work/export/index.html" "$work/export.png" --chromium "$chromium" ||
   fail "the export page (screenshot: $work/export.png)"
 node "$here/view_page.js" "$work/transfer/index.html" "$work/transfer.png" --chromium "$chromium" --check-transfer ||
   fail "the transfer page (screenshot: $work/transfer.png)"
-echo "both pages drew every view: $work/export.png, $work/transfer.png"
+node "$here/view_page.js" "$work/eval/index.html" "$work/eval.png" --chromium "$chromium" ||
+  fail "the eval page (screenshot: $work/eval.png)"
+echo "the three pages drew every view and image: $work/export.png, $work/transfer.png, $work/eval.png"

@@ -2,7 +2,8 @@
 // waits for its views, takes a screenshot and checks that
 //   - the page logged no error (console errors, uncaught exceptions, failed loads), and
 //   - every <model-viewer> drew something: inside its box, enough pixels differ from its
-//     background colour.
+//     background colour;
+//   - every <img> loaded (a page of images only, as auv-eval writes, has no views to wait for).
 // Chromium is driven over the DevTools protocol on a pipe (--remote-debugging-pipe: JSON messages
 // ended by a NUL byte on file descriptors 3 and 4), so no npm package is needed.
 //
@@ -147,12 +148,15 @@ async function main() {
   // The page's script counts its views, those shown and those that failed.
   let state;
   for (;;) {
-    state = await evaluate('window.auvnetPage ? JSON.stringify(window.auvnetPage) : null');
+    state = await evaluate(`document.readyState !== 'complete' ? null :
+        JSON.stringify(window.auvnetPage || {views: document.querySelectorAll('model-viewer').length, shown: 0, failures: []})`);
     state = state && JSON.parse(state);
-    if (state && state.views > 0 && state.shown + state.failures.length === state.views) break;
+    if (state && state.shown + state.failures.length === state.views) break;
     await sleep(250);
   }
   if (state.failures.length) problems.push(state.failures.length + ' of ' + state.views + ' views failed');
+  const images = await evaluate('[...document.images].map((i) => [i.getAttribute("src"), i.complete && i.naturalWidth > 0])');
+  for (const [src, loaded] of images) if (!loaded) problems.push('image ' + src + ' did not load');
 
   // The views held still (a turning view redraws every frame, and software WebGL on a busy
   // machine makes each frame slow), the whole page in one viewport so that every view renders
@@ -217,7 +221,8 @@ async function main() {
       else console.log(line);
     }
   }
-  console.log(`${drawn.length} views, ${state.shown} shown, screenshot ${screenshotPath} (${width} x ${height})`);
+  if (!drawn.length && !images.length) problems.push('the page shows neither views nor images');
+  console.log(`${drawn.length} views, ${state.shown} shown, ${images.length} images, screenshot ${screenshotPath} (${width} x ${height})`);
   clearTimeout(overall);
   finish(problems.length ? 1 : 0);
 }

@@ -116,6 +116,7 @@ body { font-family: system-ui, sans-serif; margin: 24px; color: #222; background
 h1 { font-size: 1.4em; } h2 { font-size: 1.15em; margin-top: 1.6em; } h3 { margin: 0 0 6px; font-size: 1em; }
 model-viewer { width: 320px; height: 240px; background-color: #e9edf1; border-radius: 4px; }
 model-viewer.failed { outline: 3px solid #c0392b; }
+model-viewer.shown::part(default-progress-bar) { display: none; }
 .shape { display: flex; gap: 14px; align-items: flex-start; margin-bottom: 18px; flex-wrap: wrap; }
 figure { margin: 0; text-align: center; font-size: 0.8em; }
 figure img { height: 240px; image-rendering: pixelated; border: 1px solid #ccc; background: #f4f4f4; }
@@ -129,7 +130,7 @@ table.transfer th { font-weight: 600; padding: 4px; }
 
 ResultsPage export_page(const fs::path& exports) {
   ResultsPage page;
-  page.title = "Export: " + exports.filename().string();
+  page.title = "auv-export: " + exports.lexically_normal().generic_string();
   page.exports = exports;
   page.shapes = exported_shapes(exports);
   return page;
@@ -150,15 +151,17 @@ void write_results_page(const fs::path& html_file, const ResultsPage& page) {
     throw TextureError(html_file.string() + ": a transfer table needs both its geometries and its textures");
   }
 
+  const bool views = !embedded.empty();  // a page of images only needs no viewer
   std::ostringstream html;
   html << "<!doctype html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<title>" << escaped(page.title)
-       << "</title>\n<style>" << kStyle << "</style>\n"
-       // A classic script (not the ES module) from a data: URL: it runs on a page opened from a
-       // file, and its text needs no escaping inside the page (it holds "<!--"). Chromium takes
-       // data: URLs up to 2 MiB; this one is 1.4 MiB.
-       << "<script src=\"data:text/javascript;base64," << base64(model_viewer_script()) << "\"></script>\n"
-       << "</head><body>\n<h1>" << escaped(page.title) << "</h1>\n"
-       << "<p>Drag a view to turn it, scroll or pinch to zoom; click an image for its full size.</p>\n";
+       << "</title>\n<style>" << kStyle << "</style>\n";
+  // A classic script (not the ES module) from a data: URL: it runs on a page opened from a file,
+  // and its text needs no escaping inside the page (it holds "<!--"). Chromium takes data: URLs up
+  // to 2 MiB; this one is 1.4 MiB.
+  if (views) html << "<script src=\"data:text/javascript;base64," << base64(model_viewer_script()) << "\"></script>\n";
+  html << "</head><body>\n<h1>" << escaped(page.title) << "</h1>\n"
+       << (views ? "<p>Drag a view to turn it, scroll or pinch to zoom; click an image for its full size.</p>\n"
+                 : "<p>Click an image for its full size.</p>\n");
   if (!page.shapes.empty()) {
     html << "<h2>Shapes: aligned UVs, one image per chart, the atlas</h2>\n";
     for (const std::string& name : page.shapes) {
@@ -186,8 +189,11 @@ void write_results_page(const fs::path& html_file, const ResultsPage& page) {
   // Base64 and JSON-escaped names hold no "</" but a name could: escape it so the data stays data.
   std::string data = models.dump();
   for (size_t at = data.find("</"); at != std::string::npos; at = data.find("</", at)) data.replace(at, 2, "<\\/");
-  html << "<script type=\"application/json\" id=\"auvnet-models\">" << data << "</script>\n"
-       << "<script>\n" << results_page_script() << "</script>\n</body></html>\n";
+  if (views) {
+    html << "<script type=\"application/json\" id=\"auvnet-models\">" << data << "</script>\n"
+         << "<script>\n" << results_page_script() << "</script>\n";
+  }
+  html << "</body></html>\n";
   try {
     geometry::write_text_atomically(html_file, html.str());
   } catch (const geometry::GeometryError& e) {

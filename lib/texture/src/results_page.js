@@ -77,6 +77,7 @@
     viewer.addEventListener('load', async () => {
       try {
         if (texture) await dress(viewer, texture);
+        viewer.classList.add('shown');
         page.shown += 1;
       } catch (error) {
         fail(viewer, what + ': ' + error.message);
