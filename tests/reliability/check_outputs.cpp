@@ -96,6 +96,13 @@ struct Checker {
       // Checksums verified, every parameter read; its epoch tells where a killed fit had got to.
       checkpoint_epochs.push_back(file.string() + ": epoch " +
                                   std::to_string(learn::load_trained_model(file.parent_path()).epochs_done));
+    } else if (kind == ".html") {
+      // The results page: written whole or not at all, it ends with its closing tag.
+      const std::string text = contents(file);
+      const std::string end = "</html>\n";
+      if (text.size() < end.size() || text.compare(text.size() - end.size(), end.size(), end) != 0) {
+        problem(file, "does not end with </html>");
+      }
     } else if (kind == ".toml") {
       learn::parse_learn_preset(contents(file), file);
     } else {

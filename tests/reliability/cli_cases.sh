@@ -312,31 +312,34 @@ killed-fit)
   ;;
 killed-export)
   # Into a folder holding an earlier export of the same run (the setup's): after every kill each
-  # shape folder is still there and whole (the earlier one or its finished replacement, which are
-  # byte-identical), so nothing earlier is lost. The run's chart frames are fitted again each time
-  # (removed from the copy), so kills land in that step too.
+  # of its entries (the shape folders, index.html) is still there and whole (the earlier one or its
+  # finished replacement, which are byte-identical), so nothing earlier is lost. The run's chart
+  # frames are fitted again each time (removed from the copy), so kills land in that step too. The
+  # reference is written to a folder of the same name (the results page shows the name).
   fresh_run() { rm -rf "$WORK/$CASE/$1" && cp -r "$WORK/run" "$WORK/$CASE/$1" && rm "$WORK/$CASE/$1/chart_frames.json"; }
-  earlier_export() { rm -rf "$WORK/$CASE/out" && cp -r "$WORK/export" "$WORK/$CASE/out" && fresh_run run; }
+  earlier_export() { rm -rf "$WORK/$CASE/export" && cp -r "$WORK/export" "$WORK/$CASE/export" && fresh_run run; }
   export_into() { echo "$EXPORT" --run "$WORK/$CASE/$1" --out "$WORK/$CASE/$2" --size 64 --threads 1; }
   fresh_run run-reference
-  timed reference $(export_into run-reference reference)
+  mkdir -p "$WORK/$CASE/reference"
+  timed reference $(export_into run-reference reference/export)
   n=0
-  for when in $(moments "$seconds" "$WORK/$CASE/out/.*.tmp*"); do
+  for when in $(moments "$seconds" "$WORK/$CASE/export/.*.tmp*"); do
     n=$((n + 1))
-    kill_moment "killed-$n" KILL "$when" earlier_export $(export_into run out)
-    readable killed "$WORK/$CASE/out" "$WORK/$CASE/run"
-    for name in ATT M8; do
-      diff -r "$WORK/$CASE/reference/$name" "$WORK/$CASE/out/$name" >/dev/null || fail "moment $n: $name lost or changed by the kill"
+    kill_moment "killed-$n" KILL "$when" earlier_export $(export_into run export)
+    readable killed "$WORK/$CASE/export" "$WORK/$CASE/run"
+    for name in $(ls "$WORK/export"); do
+      diff -r "$WORK/$CASE/reference/export/$name" "$WORK/$CASE/export/$name" >/dev/null ||
+        fail "moment $n: $name lost or changed by the kill"
     done
-    left=$(cd "$WORK/$CASE/out" && ls -d .*.tmp* 2>/dev/null)
-    echo "moment $n: SIGKILL at ${when/#\/*/a shape folder write} of ${seconds} s (killed: $stopped): left ${left:-no temporaries}; $(head -1 "$WORK/$CASE/check.out")"
-    run "rerun-$n" $(export_into run out)
+    left=$(cd "$WORK/$CASE/export" && ls -d .*.tmp* 2>/dev/null)
+    echo "moment $n: SIGKILL at ${when/#\/*/a write} of ${seconds} s (killed: $stopped): left ${left:-no temporaries}; $(head -1 "$WORK/$CASE/check.out")"
+    run "rerun-$n" $(export_into run export)
     [ "$status" -eq 0 ] || fail "moment $n: the re-run exited $status"
     for stale in $left; do
       grep -q "removed .*/$stale, left by an export that did not finish" "$WORK/$CASE/rerun-$n.out" || fail "moment $n: $stale not reported"
     done
-    readable --finished "$WORK/$CASE/out" "$WORK/$CASE/run"
-    diff -r "$WORK/$CASE/reference" "$WORK/$CASE/out" || fail "moment $n: the export differs from the uninterrupted run's"
+    readable --finished "$WORK/$CASE/export" "$WORK/$CASE/run"
+    diff -r "$WORK/$CASE/reference/export" "$WORK/$CASE/export" || fail "moment $n: the export differs from the uninterrupted run's"
     cmp "$WORK/$CASE/run-reference/chart_frames.json" "$WORK/$CASE/run/chart_frames.json" || fail "moment $n: other chart frames"
   done
   ;;

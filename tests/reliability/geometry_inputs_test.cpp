@@ -4,8 +4,10 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cmath>
 #include <fstream>
+#include <thread>
 
 #include "message_of.h"
 #include "auvnet/geometry/atomic_file.h"
@@ -206,6 +208,43 @@ TEST(AtomicFolder, AFinishedFolderReplacesTheOldOneWholeAndAFailedOneLeavesItAsI
   size_t entries = 0;
   for ([[maybe_unused]] const auto& entry : fs::directory_iterator(dir.path())) ++entries;
   EXPECT_EQ(entries, 1u);  // no temporary folder left beside it
+}
+
+TEST(AtomicFolder, TheFolderNeverGoesMissingWhileAFinishedOneReplacesIt) {
+  // A process killed between "old folder aside" and "new folder in" would lose the shape (and the
+  // next run removes the aside copy as a dead writer's): a reader must find one at every moment.
+  ScratchDir dir;
+  const fs::path shape = dir / "shape";
+  auto write_folder = [&](int i) {
+    geo::write_atomically(shape, [&](const fs::path& partial) {
+      fs::create_directories(partial);
+      write_file(partial / "a.txt", std::to_string(i));
+    });
+  };
+  write_folder(0);
+  std::atomic<bool> done{false};
+  std::atomic<long> looks{0}, missing{0};
+  std::thread reader([&] {
+    while (!done) {
+      missing += ::access((shape / "a.txt").c_str(), F_OK) != 0;
+      ++looks;
+    }
+  });
+  for (int i = 1; i <= 300; ++i) write_folder(i);
+  done = true;
+  reader.join();
+  EXPECT_EQ(missing, 0) << "of " << looks << " looks";
+  EXPECT_EQ(auvnet::test::read_file(shape / "a.txt"), "300");
+}
+
+TEST(AtomicFolder, AWritersErrorNamesTheTargetNotItsTemporaryName) {
+  ScratchDir dir;
+  const std::string message = message_of<geo::GeometryError>([&] {
+    geo::write_atomically(dir / "shape", [&](const fs::path& partial) {
+      throw geo::GeometryError((partial / "model.obj").string() + ": cannot write (disk full or no permission?)");
+    });
+  });
+  EXPECT_EQ(message, (dir / "shape/model.obj").string() + ": cannot write (disk full or no permission?)");
 }
 
 TEST(AtomicFolder, TemporaryNamesAreRecognisedExactly) {

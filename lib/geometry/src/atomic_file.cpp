@@ -1,6 +1,8 @@
 #include "auvnet/geometry/atomic_file.h"
 
+#include <fcntl.h>  // AT_FDCWD
 #include <signal.h>
+#include <stdio.h>  // renameat2, RENAME_EXCHANGE (glibc 2.28)
 #include <unistd.h>
 
 #include <cerrno>
@@ -23,14 +25,24 @@ fs::path temporary_beside(const fs::path& target) {
          ("." + target.filename().string() + ".tmp" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
 }
 
-// rename() replaces a file, or an empty folder only: a finished folder replaces an earlier one by
-// two renames, the earlier one moved aside under a temporary name (and removed), never mixed.
+// rename() replaces a file, or an empty folder only. A finished folder swaps places with the
+// earlier one in one step (Linux's renameat2 RENAME_EXCHANGE), which is then removed: a process
+// killed in between leaves one of the two whole under the target's name, never none. Where the
+// file system cannot exchange, two renames (the earlier folder moved aside first) must do.
 void move_into_place(const fs::path& temporary, const fs::path& target) {
   if (fs::is_directory(temporary) && fs::is_directory(target)) {
+    std::error_code ignored;
+    if (::renameat2(AT_FDCWD, temporary.c_str(), AT_FDCWD, target.c_str(), RENAME_EXCHANGE) == 0) {
+      fs::remove_all(temporary, ignored);  // now the earlier folder
+      return;
+    }
+    if (errno != EINVAL && errno != ENOSYS && errno != ENOTSUP) {
+      throw fs::filesystem_error("cannot exchange the folders", temporary, target,
+                                 std::error_code(errno, std::generic_category()));
+    }
     const fs::path aside = temporary_beside(target);
     fs::rename(target, aside);
     fs::rename(temporary, target);
-    std::error_code ignored;
     fs::remove_all(aside, ignored);
     return;
   }
