@@ -58,6 +58,7 @@ let browserLog = '';
 browser.stderr.on('data', (chunk) => { browserLog = (browserLog + chunk).slice(-4000); });
 
 const problems = [];
+const report = (text) => problems.push(text.length > 400 ? text.slice(0, 400) + ' ...' : text);  // stacks quote data: URLs
 let finished = false;
 function finish(status) {
   if (finished) return;
@@ -126,12 +127,12 @@ async function main() {
   listeners.push((m) => {
     if (m.sessionId !== sessionId) return;
     if (m.method === 'Runtime.consoleAPICalled' && (m.params.type === 'error' || m.params.type === 'assert')) {
-      problems.push('console error: ' + m.params.args.map((a) => a.value ?? a.description).join(' '));
+      report('console error: ' + m.params.args.map((a) => a.value ?? a.description).join(' '));
     } else if (m.method === 'Runtime.exceptionThrown') {
       const d = m.params.exceptionDetails;
-      problems.push('uncaught: ' + ((d.exception && d.exception.description) || d.text));
+      report('uncaught: ' + ((d.exception && d.exception.description) || d.text));
     } else if (m.method === 'Log.entryAdded' && m.params.entry.level === 'error') {
-      problems.push('browser error: ' + m.params.entry.text + (m.params.entry.url ? ' (' + m.params.entry.url + ')' : ''));
+      report('browser error: ' + m.params.entry.text + (m.params.entry.url ? ' (' + m.params.entry.url + ')' : ''));
     }
   });
   await page('Runtime.enable');
