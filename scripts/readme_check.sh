@@ -138,18 +138,19 @@ if ((quick)); then
 fi
 # The pages the README promises, opened from the disk in headless Chromium where it is installed:
 # no error logged, every view drew its car (tests/viewer/view_page.js; screenshots in the work folder).
+pages=()
 for page in out/export/index.html out/transfer/index.html; do
   [[ -f $work/$page ]] || { echo "readme_check: the README's commands wrote no $page" >&2; exit 1; }
-  if command -v chromium >/dev/null && command -v node >/dev/null; then
-    shot=$work/$(dirname "$page" | tr / -).png
-    node "$root/tests/viewer/view_page.js" "$work/$page" "$shot" --timeout 300 >"$work/view_page.log" 2>&1 || {
-      cat "$work/view_page.log" >&2
-      echo "readme_check: $page failed in the browser (screenshot: $shot)" >&2
-      exit 1
-    }
-    tail -n 1 "$work/view_page.log"
-  else
-    echo "readme_check: SKIP opening $page in a browser: no chromium or node (scripts/setup.sh installs them)"
-  fi
+  pages+=("$work/$page" "$work/$(dirname "$page" | tr / -).png")
 done
+if command -v chromium >/dev/null && command -v node >/dev/null; then
+  node "$root/tests/viewer/view_page.js" "${pages[@]}" --timeout 300 >"$work/view_page.log" 2>&1 || {
+    cat "$work/view_page.log" >&2
+    echo "readme_check: the pages failed in the browser (screenshots: $work/out-*.png)" >&2
+    exit 1
+  }
+  grep ' views, ' "$work/view_page.log"
+else
+  echo "readme_check: SKIP opening the pages in a browser: no chromium or node (scripts/setup.sh installs them)"
+fi
 echo "readme_check: all $n README commands and Python blocks ran"

@@ -31,10 +31,8 @@ done
 grep -q 'M8-learned-chart-0.png' "$work/eval/index.html" || fail "the eval page does not show M8's label images"
 grep -q 'data-geometry="M8"' "$work/export/index.html" || fail "the export page has no view of M8"
 
-node "$here/view_page.js" "$work/export/index.html" "$work/export.png" --chromium "$chromium" ||
-  fail "the export page (screenshot: $work/export.png)"
-node "$here/view_page.js" "$work/transfer/index.html" "$work/transfer.png" --chromium "$chromium" --check-transfer ||
-  fail "the transfer page (screenshot: $work/transfer.png)"
-node "$here/view_page.js" "$work/eval/index.html" "$work/eval.png" --chromium "$chromium" ||
-  fail "the eval page (screenshot: $work/eval.png)"
+# One browser for the three pages: its start is a good part of the time.
+node "$here/view_page.js" --chromium "$chromium" --check-transfer "$work/export/index.html" "$work/export.png" \
+  "$work/transfer/index.html" "$work/transfer.png" "$work/eval/index.html" "$work/eval.png" ||
+  fail "a page in the browser (screenshots: $work/{export,transfer,eval}.png)"
 echo "the three pages drew every view and image: $work/export.png, $work/transfer.png, $work/eval.png"

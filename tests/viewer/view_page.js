@@ -7,11 +7,12 @@
 // Chromium is driven over the DevTools protocol on a pipe (--remote-debugging-pipe: JSON messages
 // ended by a NUL byte on file descriptors 3 and 4), so no npm package is needed.
 //
-//   - with --check-transfer, every hybrid of the transfer table (geometry G in texture T, G != T)
+//   - with --check-transfer, on the pages with a transfer table (one at least), every hybrid of it (geometry G in texture T, G != T)
 //     wears T's colours: the mean colour of what it drew is nearer to T-in-T's than to G-in-G's.
 //
-// usage: node view_page.js PAGE.html SCREENSHOT.png [--chromium PATH] [--width PX] [--timeout S]
-//                          [--check-transfer]
+// usage: node view_page.js PAGE.html SCREENSHOT.png [PAGE.html SCREENSHOT.png ...] [--chromium PATH]
+//                          [--width PX] [--timeout S (per page)] [--check-transfer]
+// Several pages are opened one after the other in one browser (its start is a good part of the time).
 // Exit status 0: all views drew; 1: a check failed (each problem on stderr); 2: bad usage.
 'use strict';
 const {spawn} = require('child_process');
@@ -32,14 +33,18 @@ const width = Number(option('--width', '1400'));
 const timeoutSeconds = Number(option('--timeout', '60'));
 const checkTransfer = args.includes('--check-transfer');
 if (checkTransfer) args.splice(args.indexOf('--check-transfer'), 1);
-if (args.length !== 2) {
-  console.error('usage: node view_page.js PAGE.html SCREENSHOT.png [--chromium PATH] [--width PX] [--timeout S]');
+if (args.length === 0 || args.length % 2 !== 0) {
+  console.error('usage: node view_page.js PAGE.html SCREENSHOT.png [PAGE.html SCREENSHOT.png ...] [--chromium PATH] ' +
+                '[--width PX] [--timeout S] [--check-transfer]');
   process.exit(2);
 }
-const [pagePath, screenshotPath] = args.map((a) => path.resolve(a));
-if (!fs.existsSync(pagePath)) {
-  console.error(pagePath + ': no such page');
-  process.exit(2);
+const pages = [];
+for (let i = 0; i < args.length; i += 2) pages.push([path.resolve(args[i]), path.resolve(args[i + 1])]);
+for (const [pagePath] of pages) {
+  if (!fs.existsSync(pagePath)) {
+    console.error(pagePath + ': no such page');
+    process.exit(2);
+  }
 }
 
 // A view drew when at least this share of its box differs from the background by more than
@@ -58,7 +63,9 @@ let browserLog = '';
 browser.stderr.on('data', (chunk) => { browserLog = (browserLog + chunk).slice(-4000); });
 
 const problems = [];
-const report = (text) => problems.push(text.length > 400 ? text.slice(0, 400) + ' ...' : text);  // stacks quote data: URLs
+let current = '';  // the page being checked, named in its problems
+// A problem of the current page; long ones are cut (a stack quotes the viewer's data: URL).
+const report = (text) => problems.push(current + ': ' + (text.length > 400 ? text.slice(0, 400) + ' ...' : text));
 let finished = false;
 function finish(status) {
   if (finished) return;
@@ -90,9 +97,9 @@ browser.on('exit', (code) => {
   finish(1);
 });
 const overall = setTimeout(() => {
-  problems.push('gave up after ' + timeoutSeconds + ' s; the browser said:\n' + browserLog);
+  problems.push('gave up after ' + timeoutSeconds * pages.length + ' s; the browser said:\n' + browserLog);
   finish(1);
-}, timeoutSeconds * 1000);
+}, timeoutSeconds * 1000 * pages.length);
 
 // The protocol: numbered commands, replies matched by id, events handed to listeners.
 const toBrowser = browser.stdio[3], fromBrowser = browser.stdio[4];
@@ -120,7 +127,10 @@ function send(method, params = {}, sessionId = undefined) {
 }
 const sleep = (ms) => new Promise((resolve) => setTimeout(resolve, ms));
 
-async function main() {
+let hybridsChecked = 0;
+
+async function check(pagePath, screenshotPath) {
+  current = path.relative(process.cwd(), pagePath);
   const {targetId} = await send('Target.createTarget', {url: 'about:blank'});
   const {sessionId} = await send('Target.attachToTarget', {targetId, flatten: true});
   const page = (method, params) => send(method, params, sessionId);
@@ -155,9 +165,9 @@ async function main() {
     if (state && state.shown + state.failures.length === state.views) break;
     await sleep(250);
   }
-  if (state.failures.length) problems.push(state.failures.length + ' of ' + state.views + ' views failed');
+  if (state.failures.length) report(state.failures.length + ' of ' + state.views + ' views failed');
   const images = await evaluate('[...document.images].map((i) => [i.getAttribute("src"), i.complete && i.naturalWidth > 0])');
-  for (const [src, loaded] of images) if (!loaded) problems.push('image ' + src + ' did not load');
+  for (const [src, loaded] of images) if (!loaded) report('image ' + src + ' did not load');
 
   // The views held still (a turning view redraws every frame, and software WebGL on a busy
   // machine makes each frame slow), the whole page in one viewport so that every view renders
@@ -202,28 +212,35 @@ async function main() {
   })()`);
   for (const view of drawn) {
     const line = `${view.name}: ${(100 * view.share).toFixed(1)} % of its box drawn (box ${view.box.join(' ')})`;
-    if (view.share < kDrawnShare) problems.push(line + ', under ' + 100 * kDrawnShare + ' %');
+    if (view.share < kDrawnShare) report(line + ', under ' + 100 * kDrawnShare + ' %');
     else console.log(line);
   }
-  if (checkTransfer) {
+  if (checkTransfer && drawn.some((v) => v.texture)) {
     const cell = (g, t) => drawn.find((v) => v.geometry === g && v.texture === t);
     const distance = (a, b) => Math.hypot(...a.mean.map((m, c) => m - b.mean[c]));
     const hybrids = drawn.filter((v) => v.texture && v.texture !== v.geometry);
-    if (!hybrids.length) problems.push('--check-transfer: the page has no hybrids (G in T, G != T)');
+    hybridsChecked += hybrids.length;
     for (const hybrid of hybrids) {
       const own = cell(hybrid.geometry, hybrid.geometry), other = cell(hybrid.texture, hybrid.texture);
       if (!own || !other) {
-        problems.push(hybrid.name + ': the table lacks ' + hybrid.geometry + ' or ' + hybrid.texture + ' in its own texture');
+        report(hybrid.name + ': the table lacks ' + hybrid.geometry + ' or ' + hybrid.texture + ' in its own texture');
         continue;
       }
       const line = `${hybrid.name}: mean colour ${hybrid.mean.map(Math.round).join(' ')}, ` +
                    `${distance(hybrid, other).toFixed(0)} from ${other.name}'s, ${distance(hybrid, own).toFixed(0)} from ${own.name}'s`;
-      if (distance(hybrid, other) >= distance(hybrid, own)) problems.push(line + ': it does not wear its texture');
+      if (distance(hybrid, other) >= distance(hybrid, own)) report(line + ': it does not wear its texture');
       else console.log(line);
     }
   }
-  if (!drawn.length && !images.length) problems.push('the page shows neither views nor images');
-  console.log(`${drawn.length} views, ${state.shown} shown, ${images.length} images, screenshot ${screenshotPath} (${width} x ${height})`);
+  if (!drawn.length && !images.length) report('the page shows neither views nor images');
+  console.log(`${current}: ${drawn.length} views, ${state.shown} shown, ${images.length} images, screenshot ` +
+              `${screenshotPath} (${width} x ${height})`);
+  await send('Target.closeTarget', {targetId});
+}
+
+async function main() {
+  for (const [pagePath, screenshotPath] of pages) await check(pagePath, screenshotPath);
+  if (checkTransfer && hybridsChecked === 0) problems.push('--check-transfer: no page has hybrids (G in T, G != T)');
   clearTimeout(overall);
   finish(problems.length ? 1 : 0);
 }
