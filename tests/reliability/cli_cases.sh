@@ -315,31 +315,31 @@ killed-export)
   # of its entries (the shape folders, index.html) is still there and whole (the earlier one or its
   # finished replacement, which are byte-identical), so nothing earlier is lost. The run's chart
   # frames are fitted again each time (removed from the copy), so kills land in that step too. The
-  # reference is written to a folder of the same name (the results page shows the name).
-  fresh_run() { rm -rf "$WORK/$CASE/$1" && cp -r "$WORK/run" "$WORK/$CASE/$1" && rm "$WORK/$CASE/$1/chart_frames.json"; }
-  earlier_export() { rm -rf "$WORK/$CASE/export" && cp -r "$WORK/export" "$WORK/$CASE/export" && fresh_run run; }
-  export_into() { echo "$EXPORT" --run "$WORK/$CASE/$1" --out "$WORK/$CASE/$2" --size 64 --threads 1; }
-  fresh_run run-reference
-  mkdir -p "$WORK/$CASE/reference"
-  timed reference $(export_into run-reference reference/export)
+  # reference is written where the killed runs write, then moved aside (the results page shows the
+  # folder's path).
+  fresh_run() { rm -rf "$WORK/$CASE/run" && cp -r "$WORK/run" "$WORK/$CASE/run" && rm "$WORK/$CASE/run/chart_frames.json"; }
+  earlier_export() { rm -rf "$WORK/$CASE/export" && cp -r "$WORK/export" "$WORK/$CASE/export" && fresh_run; }
+  fresh_run
+  timed reference "$EXPORT" --run "$WORK/$CASE/run" --out "$WORK/$CASE/export" --size 64 --threads 1
+  mv "$WORK/$CASE/export" "$WORK/$CASE/reference" && mv "$WORK/$CASE/run" "$WORK/$CASE/run-reference"
   n=0
   for when in $(moments "$seconds" "$WORK/$CASE/export/.*.tmp*"); do
     n=$((n + 1))
-    kill_moment "killed-$n" KILL "$when" earlier_export $(export_into run export)
+    kill_moment "killed-$n" KILL "$when" earlier_export "$EXPORT" --run "$WORK/$CASE/run" --out "$WORK/$CASE/export" --size 64 --threads 1
     readable killed "$WORK/$CASE/export" "$WORK/$CASE/run"
-    for name in $(ls "$WORK/export"); do
-      diff -r "$WORK/$CASE/reference/export/$name" "$WORK/$CASE/export/$name" >/dev/null ||
-        fail "moment $n: $name lost or changed by the kill"
+    for name in $(ls "$WORK/export"); do  # the earlier one (another folder's page) or the finished one
+      diff -r "$WORK/export/$name" "$WORK/$CASE/export/$name" >/dev/null ||
+        diff -r "$WORK/$CASE/reference/$name" "$WORK/$CASE/export/$name" >/dev/null || fail "moment $n: $name lost or changed by the kill"
     done
     left=$(cd "$WORK/$CASE/export" && ls -d .*.tmp* 2>/dev/null)
     echo "moment $n: SIGKILL at ${when/#\/*/a write} of ${seconds} s (killed: $stopped): left ${left:-no temporaries}; $(head -1 "$WORK/$CASE/check.out")"
-    run "rerun-$n" $(export_into run export)
+    run "rerun-$n" "$EXPORT" --run "$WORK/$CASE/run" --out "$WORK/$CASE/export" --size 64 --threads 1
     [ "$status" -eq 0 ] || fail "moment $n: the re-run exited $status"
     for stale in $left; do
       grep -q "removed .*/$stale, left by an export that did not finish" "$WORK/$CASE/rerun-$n.out" || fail "moment $n: $stale not reported"
     done
     readable --finished "$WORK/$CASE/export" "$WORK/$CASE/run"
-    diff -r "$WORK/$CASE/reference/export" "$WORK/$CASE/export" || fail "moment $n: the export differs from the uninterrupted run's"
+    diff -r "$WORK/$CASE/reference" "$WORK/$CASE/export" || fail "moment $n: the export differs from the uninterrupted run's"
     cmp "$WORK/$CASE/run-reference/chart_frames.json" "$WORK/$CASE/run/chart_frames.json" || fail "moment $n: other chart frames"
   done
   ;;
