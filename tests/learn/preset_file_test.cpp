@@ -3,11 +3,14 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <fstream>
+#include <string>
 #include <vector>
 
 #include "auvnet/geometry/dataset_preset.h"
 #include "auvnet/geometry/prior.h"
 #include "auvnet/learn/error.h"
+#include "auvnet/learn/precision.h"
 
 namespace learn = auvnet::learn;
 namespace fs = std::filesystem;
@@ -63,6 +66,20 @@ TEST(PresetFile, ReadsEveryTable) {
   EXPECT_DOUBLE_EQ(p.schedule.stages[0].weights.xyz, 10);
 }
 
+// "auto" is bf16 exactly where the CPU multiplies bf16 in hardware, as the kernel reports it.
+TEST(PresetFile, AutoPrecisionIsBf16WhereTheCpuHasIt) {
+  std::ifstream cpuinfo("/proc/cpuinfo");
+  if (!cpuinfo) GTEST_SKIP() << "no /proc/cpuinfo to compare with";
+  bool flag = false;
+  for (std::string word; cpuinfo >> word;) flag = flag || word == "avx512_bf16";
+  EXPECT_EQ(learn::cpu_has_bf16(), flag);
+  const learn::Precision expected = flag ? learn::Precision::bf16 : learn::Precision::fp32;
+  EXPECT_EQ(learn::parse_learn_preset(replaced(kValid, "[training]", "[training]\nprecision = \"auto\""), "test.toml")
+                .training.precision,
+            expected);
+  EXPECT_EQ(learn::load_learn_preset("cpu-cars").training.precision, expected);  // the README's default
+}
+
 TEST(PresetFile, WrongKeysAndValuesAreNamed) {
   const std::pair<std::string, std::string> cases[] = {
       {replaced(kValid, "learning_rate", "learning_rat"), "'learning_rat'"},
@@ -72,7 +89,7 @@ TEST(PresetFile, WrongKeysAndValuesAreNamed) {
       {replaced(kValid, "prior = 1 }", "prior = 1, shine = 2 }"), "'shine'"},
       {replaced(kValid, "epochs = 3", "epochs = 0"), "'epochs'"},
       {replaced(kValid, "[training]", "[traning]"), "'traning'"},
-      {replaced(kValid, "[training]", "[training]\nprecision = \"fp8\""), "expected fp32, bf16 or fp16"},
+      {replaced(kValid, "[training]", "[training]\nprecision = \"fp8\""), "expected fp32, bf16, fp16 or auto"},
       {replaced(kValid, "[[stages]]", "[[stage]]"), "'stage'"},
       {replaced(kValid, "[{ width = 64, bases = 8 }, ", "["), "2 generators"},
       {"[model\n", "test.toml:1"}};

@@ -14,10 +14,20 @@ std::string precision_name(Precision p) {
 }
 
 Precision parse_precision(const std::string& name) {
+  if (name == "auto") return cpu_has_bf16() ? Precision::bf16 : Precision::fp32;
   for (Precision p : {Precision::fp32, Precision::bf16, Precision::fp16}) {
     if (precision_name(p) == name) return p;
   }
-  throw LearnError("precision '" + name + "': expected fp32, bf16 or fp16");
+  throw LearnError("precision '" + name + "': expected fp32, bf16, fp16 or auto");
+}
+
+bool cpu_has_bf16() {
+#if defined(__x86_64__) || defined(__i386__)
+  __builtin_cpu_init();
+  return __builtin_cpu_supports("avx512bf16") != 0;
+#else
+  return false;  // other CPUs: fp32 unless a preset asks for bf16
+#endif
 }
 
 }  // namespace auvnet::learn

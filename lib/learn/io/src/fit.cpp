@@ -7,6 +7,7 @@
 #include "auvnet/learn/error.h"
 #include "auvnet/learn/io/preset_file.h"
 #include "auvnet/learn/io/training_set_file.h"
+#include "auvnet/learn/precision.h"
 #include "auvnet/geometry/atomic_file.h"
 #include "run_files.h"
 #include "run_lock.h"
@@ -106,7 +107,7 @@ FitResult fit(const FitOptions& o, const FitCallbacks& callbacks) {
     say("resuming at epoch " + std::to_string(trainer.epoch() + 1) + ", step " + std::to_string(trainer.step_in_epoch()));
   }
   say(std::to_string(trainer.shapes().size()) + " shapes, " + std::to_string(trainer.schedule().total_epochs()) +
-      " epochs, preset " + preset.name);
+      " epochs, preset " + preset.name + ", " + precision_name(training.precision));
   const size_t shown = std::min<size_t>(static_cast<size_t>(std::max(0, o.preview_shapes)), trainer.shapes().size());
   return train_run(trainer, preset, o.run, {trainer.shapes().begin(), trainer.shapes().begin() + shown}, callbacks);
 }
