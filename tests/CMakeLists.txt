@@ -109,6 +109,7 @@ add_executable(texture_tests
   texture/fold_free_test.cpp
   texture/new_shapes_test.cpp
   texture/render_test.cpp
+  texture/results_page_test.cpp
   texture/seams_test.cpp
   texture/surface_mapper_test.cpp
   texture/transfer_test.cpp
