@@ -116,7 +116,12 @@ endif()
 # Main build: replay every input (any machine), then a short run of each built fuzzer.
 set(AUVNET_FUZZ_TREE ${PROJECT_SOURCE_DIR}/build-fuzz CACHE PATH
   "The fuzz tree whose fuzzers ctest's fuzz_smoke_* tests run (scripts/setup.sh builds it)")
-set(AUVNET_FUZZ_SMOKE_SECONDS 5 CACHE STRING "Seconds of fuzzing per fuzzer in ctest's fuzz_smoke_* tests")
+# Mutated inputs per fuzzer in ctest's fuzz_smoke_* tests: a few seconds each on the 2 shared
+# cores (docs/results.md, "Fuzzing": the mesh readers run at 15 to 500 inputs a second under ASan,
+# the others at thousands), times AUVNET_FUZZ_SMOKE_SCALE.
+set(AUVNET_FUZZ_SMOKE_SCALE 1 CACHE STRING "Multiplies the mutated inputs of each fuzz_smoke_* test")
+set(AUVNET_FUZZ_SMOKE_RUNS obj=40 ply=500 gltf=1000 assimp=300 shape=150 texture=10000 manifest=8000
+    dataset_preset=10000 learn_preset=10000 part_labels=8000 chart_frames=10000 run_files=10000 checkpoint_zip=8000)
 add_test(NAME fuzz_seeds COMMAND fuzz_make_seeds ${PROJECT_SOURCE_DIR}/data/samples ${AUVNET_FUZZ_SEEDS})
 set_tests_properties(fuzz_seeds PROPERTIES FIXTURES_SETUP fuzz_seeds)
 foreach(name IN LISTS AUVNET_FUZZERS)
@@ -125,9 +130,13 @@ foreach(name IN LISTS AUVNET_FUZZERS)
   set_tests_properties(fuzz_replay_${name} PROPERTIES FIXTURES_REQUIRED fuzz_seeds)
   # The fuzz tree's own seeds (its make_seeds ran when it was built).
   auvnet_fuzz_inputs(${name} ${AUVNET_FUZZ_TREE}/fuzz/seeds fuzzed)
+  set(runs ${AUVNET_FUZZ_SMOKE_RUNS})
+  list(FILTER runs INCLUDE REGEX "^${name}=")
+  string(REGEX REPLACE "^${name}=" "" runs "${runs}")
+  math(EXPR runs "${runs} * ${AUVNET_FUZZ_SMOKE_SCALE}")
   add_test(NAME fuzz_smoke_${name}
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/smoke.sh ${AUVNET_FUZZ_TREE}/fuzz/${name}_fuzzer
-            ${CMAKE_CURRENT_BINARY_DIR}/smoke/${name} ${AUVNET_FUZZ_SMOKE_SECONDS} ${fuzzed})
+            ${CMAKE_CURRENT_BINARY_DIR}/smoke/${name} ${runs} ${fuzzed})
   set_tests_properties(fuzz_smoke_${name} PROPERTIES SKIP_RETURN_CODE 77 LABELS fuzz
     TIMEOUT 120)
 endforeach()
