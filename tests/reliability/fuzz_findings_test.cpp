@@ -70,6 +70,25 @@ TEST(FuzzFindings, GltfImageMimeTypeWithoutSlashIsRefused) {
   EXPECT_NE(message.find(gltf.string() + ": image 1 has the mimeType \"png\""), std::string::npos) << message;
 }
 
+// Assimp's MTL reader crashed (SIGSEGV) on a texture statement before the first "newmtl"; the
+// OBJ check reads each material library first (obj_checks.cpp). The kept input is the OBJ, a
+// "#--- model.mtl" line and the MTL, as fuzz/fuzz_obj.cpp splits it.
+TEST(FuzzFindings, MtlWithATextureBeforeAnyMaterialIsRefusedNotCrashed) {
+  const std::string kept = read(kRegressions / "obj" / "mtl-texture-before-newmtl");
+  const size_t split = kept.find("\n#--- model.mtl\n");
+  ASSERT_NE(split, std::string::npos);
+  const fs::path folder = work_folder("mtl");
+  const fs::path obj = write(folder / "model.obj", kept.substr(0, split + 1));
+  const fs::path mtl = write(folder / "model.mtl", kept.substr(split + std::string("\n#--- model.mtl\n").size()));
+  const std::string message = message_of<geometry::GeometryError>([&] { geometry::load_mesh(obj); });
+  EXPECT_NE(message.find(mtl.string() + ": line "), std::string::npos) << message;
+  EXPECT_NE(message.find("a texture before any 'newmtl'"), std::string::npos) << message;
+  // The same library with its texture under a material is read.
+  write(mtl, "newmtl m0\nmap_Kd texture.png\n");
+  write(folder / "tiny.obj", "mtllib model.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl m0\nf 1 2 3\n");
+  EXPECT_NO_THROW(geometry::load_mesh(folder / "tiny.obj"));
+}
+
 // The OBJ check compared a cut last face with the face before it, and took std::out_of_range
 // when there was none (the file's only face cut short).
 TEST(FuzzFindings, ObjWhoseOnlyFaceIsCutShortIsRefused) {

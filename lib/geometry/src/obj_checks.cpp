@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <vector>
 
@@ -54,17 +55,41 @@ bool cut_short(const std::string& last_face, const std::string& previous_face) {
 }
 
 // Assimp takes the rest of the line as one file name; exporters also write several, space separated.
-bool library_exists(const std::string& written, const fs::path& folder) {
-  auto exists = [&](std::string name) {
+// Returns the libraries that exist.
+std::vector<fs::path> existing_libraries(const std::string& written, const fs::path& folder) {
+  auto found = [&](std::string name) -> std::optional<fs::path> {
     std::replace(name.begin(), name.end(), '\\', '/');
-    return fs::exists(folder / name) || fs::exists(folder / fs::path(name).filename());
+    for (const fs::path& candidate : {folder / name, folder / fs::path(name).filename()}) {
+      if (fs::is_regular_file(candidate)) return candidate;
+    }
+    return std::nullopt;
   };
-  if (exists(written)) return true;
+  if (const auto whole = found(written)) return {*whole};
+  std::vector<fs::path> libraries;
   std::istringstream names(written);
   for (std::string name; names >> name;) {
-    if (exists(name)) return true;
+    if (const auto library = found(name)) libraries.push_back(*library);
   }
-  return false;
+  return libraries;
+}
+
+// Assimp's MTL reader gives a texture statement before the first "newmtl" to a material that does
+// not exist, and crashes (fuzz/known/obj/assimp-segv.obj-mtl: "map_d texture.png" on line 1).
+void check_mtl_text(const fs::path& mtl) {
+  std::ifstream in(mtl, std::ios::binary);
+  long number = 0;
+  for (std::string raw; std::getline(in, raw);) {
+    ++number;
+    const std::string line = trimmed(raw);
+    if (starts_with_keyword(line, "newmtl")) return;
+    const bool texture = line.rfind("map_", 0) == 0 || starts_with_keyword(line, "bump") ||
+                         starts_with_keyword(line, "disp") || starts_with_keyword(line, "decal") ||
+                         starts_with_keyword(line, "refl") || starts_with_keyword(line, "norm");
+    if (texture) {
+      throw GeometryError(mtl.string() + ": line " + std::to_string(number) + ": a texture before any 'newmtl' ('" +
+                          line.substr(0, 80) + "'): it belongs to no material");
+    }
+  }
 }
 
 }  // namespace
@@ -91,11 +116,13 @@ void check_obj_text(const fs::path& obj, const std::function<void(const std::str
     } else if (starts_with_keyword(line, "f")) {
       previous_face = std::move(last_face);
       last_face = line;
-    } else if (starts_with_keyword(line, "mtllib") && warn) {
+    } else if (starts_with_keyword(line, "mtllib")) {
       const std::string written = trimmed(line.substr(6));
-      if (!library_exists(written, obj.parent_path())) {
+      const std::vector<fs::path> libraries = existing_libraries(written, obj.parent_path());
+      if (libraries.empty() && warn) {
         warn(obj.string() + ": material library '" + written + "' not found; the mesh keeps default materials");
       }
+      for (const fs::path& library : libraries) check_mtl_text(library);
     }
     if (!line.empty()) last_line_is_face = starts_with_keyword(line, "f");
   }

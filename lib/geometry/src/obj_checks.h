@@ -1,7 +1,8 @@
 #pragma once
 // Private to the importer: what Assimp's OBJ reader lets through. It reads "vt nan nan" and
 // "v inf 0 0" as numbers (or as 0), accepts a file cut off in the middle of its last face, and
-// only logs, unseen, an `mtllib` whose file is missing (the mesh then turns grey).
+// only logs, unseen, an `mtllib` whose file is missing (the mesh then turns grey); its MTL reader
+// crashes on a texture statement that comes before any material.
 #include <filesystem>
 #include <functional>
 #include <string>
@@ -9,8 +10,9 @@
 namespace auvnet::geometry {
 
 // Reads the OBJ's text once. Throws GeometryError naming the file and line for a coordinate that
-// is not a finite number and for a last face cut short; warns (through `warn`, when set) for
-// each material library that does not exist.
+// is not a finite number, for a last face cut short and for a material library with a texture
+// before its first material; warns (through `warn`, when set) for each material library that does
+// not exist.
 void check_obj_text(const std::filesystem::path& obj, const std::function<void(const std::string&)>& warn);
 
 }  // namespace auvnet::geometry
