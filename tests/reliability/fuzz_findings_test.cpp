@@ -45,13 +45,42 @@ std::string read(const fs::path& file) {
 
 }  // namespace
 
-// Debian's Assimp aborts the process on a failed internal assertion; the library turns it into an
-// error (lib/geometry/src/assimp_asserts.cpp).
-TEST(FuzzFindings, PlyThatTripsAssimpsAssertionIsRefusedNotAborted) {
+// Debian's Assimp aborted the process on a failed internal assertion ("numOut != mNumFaces" in its
+// triangulation) for this PLY, whose property line is damaged. The library's header check now
+// refuses it before Assimp reads it; lib/geometry/src/assimp_asserts.cpp still turns such an
+// assertion into an error, but no kept input reaches one past the header check any more.
+TEST(FuzzFindings, PlyThatTrippedAssimpsAssertionIsRefusedNotAborted) {
   const fs::path ply = kRegressions / "ply" / "assimp-assertion-aborts.ply";
   const std::string message = message_of<geometry::GeometryError>([&] { geometry::load_mesh(ply); });
-  EXPECT_NE(message.find(ply.string()), std::string::npos) << message;
-  EXPECT_NE(message.find("Assimp's internal check"), std::string::npos) << message;
+  EXPECT_NE(message.find(ply.string() + ": line 8: malformed header line 'property f:oat nx'"), std::string::npos)
+      << message;
+}
+
+// Debian's Assimp read past damaged PLY header lines into a bad free and a bus error; the header
+// is checked against PLY's grammar first (ply_checks.cpp).
+TEST(FuzzFindings, PlyWithDamagedHeaderLinesIsRefusedNotCrashed) {
+  for (const char* kept : {"assimp-bad-free.ply", "assimp-bus-error.ply"}) {
+    const fs::path ply = kRegressions / "ply" / kept;
+    const std::string message = message_of<geometry::GeometryError>([&] { geometry::load_mesh(ply); });
+    EXPECT_NE(message.find(ply.string() + ": line "), std::string::npos) << message;
+    EXPECT_NE(message.find("malformed header line"), std::string::npos) << message;
+  }
+  // Each kind of damage alone, in an otherwise good header.
+  const std::string good = "ply\nformat ascii 1.0\ncomment fine\nelement vertex 3\nproperty float x\nproperty float y\n"
+                           "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
+                           "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
+  const fs::path folder = work_folder("ply");
+  EXPECT_NO_THROW(geometry::load_mesh(write(folder / "good.ply", good)));
+  for (const auto& [from, to] : {std::pair<std::string, std::string>{"property float y", "propertyfloat y"},
+                                 {"property float y", "property flaot y"}, {"comment fine", "pours and normals"},
+                                 {"format ascii 1.0", "format text 1.0"}, {"element face 1", "element face 1 2"}}) {
+    std::string damaged = good;
+    damaged.replace(damaged.find(from), from.size(), to);
+    const fs::path ply = write(folder / "damaged.ply", damaged);
+    EXPECT_NE(message_of<geometry::GeometryError>([&] { geometry::load_mesh(ply); }).find("malformed header line '" + to),
+              std::string::npos)
+        << to;
+  }
 }
 
 // Assimp's glTF reader reads from address 1 for a mimeType without '/' (gltf_checks.cpp).
