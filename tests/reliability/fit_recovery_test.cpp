@@ -114,6 +114,20 @@ TEST_F(FitRecovery, TheCheckpointsTemporaryFileOfAKilledFitIsRemoved) {
   EXPECT_FALSE(fs::exists(options.run / ".checkpoint.pt.tmp"));
 }
 
+// An epoch's log line that cannot be written (here the log becomes a folder after epoch 1; a full
+// disk fails the same write) stops the fit with an error naming the log.
+TEST_F(FitRecovery, ALogLineThatCannotBeWrittenStopsTheFitNamingTheLog) {
+  learn::FitCallbacks callbacks;
+  callbacks.on_epoch = [&](const learn::EpochReport& report) {
+    if (report.epoch != 0) return;
+    fs::remove(options.run / "losses.jsonl");
+    fs::create_directory(options.run / "losses.jsonl");
+  };
+  const std::string message = message_of<learn::LearnError>([&] { learn::fit(options, callbacks); });
+  EXPECT_NE(message.find((options.run / "losses.jsonl").string() + ": cannot append epoch 2's losses"), std::string::npos)
+      << message;
+}
+
 TEST_F(FitRecovery, ALossThatTurnsNanStopsTheFitAndKeepsTheLastCheckpoint) {
   first_epoch(options);
   const std::string checkpoint = read_file(learn::checkpoint_file(options.run));

@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "auvnet/learn/chart_usage.h"
+#include "auvnet/learn/error.h"
 #include "auvnet/learn/io/preview.h"
 
 namespace fs = std::filesystem;
@@ -18,7 +19,11 @@ void append_log(const fs::path& log, const EpochReport& r) {
       {"smooth", r.smooth}, {"prior", r.prior}, {"fold", r.fold}, {"total", r.total},
       {"weights", {r.weights.color, r.weights.normal, r.weights.xyz, r.weights.smooth, r.weights.prior, r.weights.fold}},
       {"seconds", r.seconds}};
-  std::ofstream(log, std::ios::app) << line.dump() << "\n";
+  std::ofstream out(log, std::ios::app);
+  out << line.dump() << "\n" << std::flush;
+  // A full disk or a log that cannot be opened stops the fit: a run whose log misses epochs
+  // could not be resumed or read back.
+  if (!out) throw LearnError(log.string() + ": cannot append epoch " + std::to_string(r.epoch + 1) + "'s losses");
 }
 
 // Where the masker puts the points at the end of a stage, and a warning for a collapsed chart.
