@@ -26,12 +26,12 @@ target_link_libraries(reliability_check_outputs PRIVATE auvnet::learn_io auvnet:
   opencv_core opencv_imgcodecs)
 
 # What the fuzzers of fuzz/ found, on their kept inputs (fuzz/regressions) and hand-written ones.
-add_executable(reliability_fuzz_findings_tests fuzz_findings_test.cpp)
+add_executable(reliability_fuzz_findings_tests fuzz_findings_test.cpp ${PROJECT_SOURCE_DIR}/tests/geometry/test_meshes.cpp)
 # run_files.h is private to learn_io: included from its src folder, like the checksum reader above.
 target_include_directories(reliability_fuzz_findings_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/geometry
   ${PROJECT_SOURCE_DIR}/lib/learn/io/src)
 target_compile_definitions(reliability_fuzz_findings_tests PRIVATE
-  AUVNET_FUZZ_REGRESSIONS_DIR="${PROJECT_SOURCE_DIR}/fuzz/regressions")
+  AUVNET_FUZZ_REGRESSIONS_DIR="${PROJECT_SOURCE_DIR}/fuzz/regressions" AUVNET_SHARED_DATA_DIR="${AUVNET_SHARED_DATA_DIR}")
 target_link_libraries(reliability_fuzz_findings_tests PRIVATE auvnet::eval auvnet::learn_io auvnet::geometry
   GTest::gtest GTest::gtest_main)
 gtest_discover_tests(reliability_fuzz_findings_tests DISCOVERY_TIMEOUT 120)

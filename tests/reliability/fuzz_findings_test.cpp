@@ -5,8 +5,6 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 
 #include "auvnet/eval/error.h"
 #include "auvnet/eval/part_labels.h"
@@ -14,6 +12,7 @@
 #include "auvnet/geometry/import.h"
 #include "auvnet/learn/error.h"
 #include "message_of.h"
+#include "test_meshes.h"
 #include "run_files.h"
 
 namespace fs = std::filesystem;
@@ -24,23 +23,11 @@ namespace {
 
 const fs::path kRegressions = AUVNET_FUZZ_REGRESSIONS_DIR;
 
-// A folder of the test's own, emptied first.
-fs::path work_folder(const std::string& name) {
-  const fs::path folder = fs::temp_directory_path() / ("auvnet-fuzz-findings-" + name);
-  fs::remove_all(folder);
-  fs::create_directories(folder);
-  return folder;
-}
-
-// Writes `bytes` (from byte `skip` of a kept input: the fuzzer's selector byte is not the file's).
+// Writes `bytes` (from byte `skip` of a kept input: the fuzzer's selector byte is not the file's)
+// and returns the file.
 fs::path write(const fs::path& file, const std::string& bytes, size_t skip = 0) {
-  std::ofstream(file, std::ios::binary) << bytes.substr(skip);
+  auvnet::test::write_file(file, bytes.substr(skip));
   return file;
-}
-
-std::string read(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
 }  // namespace
@@ -59,6 +46,7 @@ TEST(FuzzFindings, PlyThatTrippedAssimpsAssertionIsRefusedNotAborted) {
 // Debian's Assimp read past damaged PLY header lines into a bad free and a bus error; the header
 // is checked against PLY's grammar first (ply_checks.cpp).
 TEST(FuzzFindings, PlyWithDamagedHeaderLinesIsRefusedNotCrashed) {
+  const auvnet::test::ScratchDir scratch;
   for (const char* kept : {"assimp-bad-free.ply", "assimp-bus-error.ply"}) {
     const fs::path ply = kRegressions / "ply" / kept;
     const std::string message = message_of<geometry::GeometryError>([&] { geometry::load_mesh(ply); });
@@ -69,7 +57,7 @@ TEST(FuzzFindings, PlyWithDamagedHeaderLinesIsRefusedNotCrashed) {
   const std::string good = "ply\nformat ascii 1.0\ncomment fine\nelement vertex 3\nproperty float x\nproperty float y\n"
                            "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
                            "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
-  const fs::path folder = work_folder("ply");
+  const fs::path folder = scratch.path();
   EXPECT_NO_THROW(geometry::load_mesh(write(folder / "good.ply", good)));
   for (const auto& [from, to] : {std::pair<std::string, std::string>{"property float y", "propertyfloat y"},
                                  {"property float y", "property flaot y"}, {"comment fine", "pours and normals"},
@@ -93,7 +81,8 @@ TEST(FuzzFindings, GlbImageMimeTypeWithoutSlashIsRefused) {
 
 // The same check in a one-file glTF, where the JSON is the whole file.
 TEST(FuzzFindings, GltfImageMimeTypeWithoutSlashIsRefused) {
-  const fs::path gltf = write(work_folder("gltf") / "image.gltf",
+  const auvnet::test::ScratchDir scratch;
+  const fs::path gltf = write(scratch.path() / "image.gltf",
                               R"({"asset":{"version":"2.0"},"images":[{"uri":"a.png"},{"mimeType":"png","bufferView":0}]})");
   const std::string message = message_of<geometry::GeometryError>([&] { geometry::load_mesh(gltf); });
   EXPECT_NE(message.find(gltf.string() + ": image 1 has the mimeType \"png\""), std::string::npos) << message;
@@ -103,10 +92,11 @@ TEST(FuzzFindings, GltfImageMimeTypeWithoutSlashIsRefused) {
 // OBJ check reads each material library first (obj_checks.cpp). The kept input is the OBJ, a
 // "#--- model.mtl" line and the MTL, as fuzz/fuzz_obj.cpp splits it.
 TEST(FuzzFindings, MtlWithATextureBeforeAnyMaterialIsRefusedNotCrashed) {
-  const std::string kept = read(kRegressions / "obj" / "mtl-texture-before-newmtl");
+  const auvnet::test::ScratchDir scratch;
+  const std::string kept = auvnet::test::read_file(kRegressions / "obj" / "mtl-texture-before-newmtl");
   const size_t split = kept.find("\n#--- model.mtl\n");
   ASSERT_NE(split, std::string::npos);
-  const fs::path folder = work_folder("mtl");
+  const fs::path folder = scratch.path();
   const fs::path obj = write(folder / "model.obj", kept.substr(0, split + 1));
   const fs::path mtl = write(folder / "model.mtl", kept.substr(split + std::string("\n#--- model.mtl\n").size()));
   const std::string message = message_of<geometry::GeometryError>([&] { geometry::load_mesh(obj); });
@@ -121,7 +111,8 @@ TEST(FuzzFindings, MtlWithATextureBeforeAnyMaterialIsRefusedNotCrashed) {
 // The OBJ check compared a cut last face with the face before it, and took std::out_of_range
 // when there was none (the file's only face cut short).
 TEST(FuzzFindings, ObjWhoseOnlyFaceIsCutShortIsRefused) {
-  const fs::path obj = write(work_folder("obj") / "cut.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1/1 2/");
+  const auvnet::test::ScratchDir scratch;
+  const fs::path obj = write(scratch.path() / "cut.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1/1 2/");
   const std::string message = message_of<geometry::GeometryError>([&] { geometry::load_mesh(obj); });
   EXPECT_EQ(message, obj.string() + ": line 4: the file ends inside a face (cut short?): 'f 1/1 2/'");
 }
@@ -136,8 +127,9 @@ TEST(FuzzFindings, GlbWithInvalidJsonIsRefused) {
 
 // obj_face_centroids let std::stol's std::invalid_argument escape on a corner that is not a number.
 TEST(FuzzFindings, ObjFaceCornerThatIsNotANumberIsAnEvalError) {
-  const fs::path folder = work_folder("centroids");
-  const fs::path kept = write(folder / "kept.obj", read(kRegressions / "part_labels" / "obj-corner-not-a-number"), 1);
+  const auvnet::test::ScratchDir scratch;
+  const fs::path folder = scratch.path();
+  const fs::path kept = write(folder / "kept.obj", auvnet::test::read_file(kRegressions / "part_labels" / "obj-corner-not-a-number"), 1);
   EXPECT_NE(message_of<eval::EvalError>([&] { eval::obj_face_centroids(kept); }).find(kept.string()), std::string::npos);
   const fs::path obj = write(folder / "model.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 x 3\n");
   EXPECT_EQ(message_of<eval::EvalError>([&] { eval::obj_face_centroids(obj); }),
@@ -146,7 +138,8 @@ TEST(FuzzFindings, ObjFaceCornerThatIsNotANumberIsAnEvalError) {
 
 // get<int>() wrapped 4294967296 to the valid label 0 (found reading the parser for the fuzzer).
 TEST(FuzzFindings, PartLabelBeyondIntIsRefusedNotWrapped) {
-  const fs::path json = write(work_folder("labels") / "parts.json",
+  const auvnet::test::ScratchDir scratch;
+  const fs::path json = write(scratch.path() / "parts.json",
                               R"({"part_names": ["body", "glass"], "face_labels": [0, 1, 4294967296]})");
   const std::string message = message_of<eval::EvalError>([&] { eval::read_part_labels(json); });
   EXPECT_NE(message.find(json.string() + ": face_labels[2] = 4294967296 is not -1 or an index"), std::string::npos)
