@@ -19,8 +19,9 @@ extern "C" const char* __lsan_default_suppressions() {
 // HDF5 1.10.8 copies a variable-length string out of a file's global heap with the length the
 // file states, without checking it against the heap collection it read: a corrupt heap makes
 // H5Aread read past a heap buffer (memcpy in H5HG_read; fuzz/known/shape). Only newer HDF5 checks
-// this; our reader cannot see the heap through HDF5's API. Not reported, so that the shape fuzzer
-// can look for anything else; the defect stays open.
+// this; our reader cannot see the heap through HDF5's API. The store writes fixed-length strings
+// now, so only files written before, or damaged into variable-length types, reach it. Not
+// reported, so that the shape fuzzer can look for anything else; the defect stays open.
 extern "C" const char* __asan_default_suppressions() { return "interceptor_via_lib:libhdf5_serial.so\n"; }
 
 // A request for more memory than exists gets a null pointer, as from glibc's malloc, instead of

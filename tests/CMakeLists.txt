@@ -34,6 +34,7 @@ set(AUVNET_SAMPLE_DATA_DIR "${PROJECT_SOURCE_DIR}/data/samples")
 add_executable(geometry_tests
   geometry/dataset_test.cpp
   geometry/frame_test.cpp
+  geometry/hdf5_file_test.cpp
   geometry/import_test.cpp
   geometry/neighbours_test.cpp
   geometry/preprocess_test.cpp
@@ -55,8 +56,9 @@ target_compile_definitions(geometry_tests PRIVATE AUVNET_SHARED_DATA_DIR="${AUVN
   AUVNET_SAMPLE_DATA_DIR="${AUVNET_SAMPLE_DATA_DIR}")
 find_package(nlohmann_json CONFIG REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS imgcodecs)
+find_package(HDF5 REQUIRED COMPONENTS C)
 target_link_libraries(geometry_tests PRIVATE auvnet::geometry opencv_imgcodecs nlohmann_json::nlohmann_json
-  GTest::gtest GTest::gtest_main)
+  HDF5::HDF5 GTest::gtest GTest::gtest_main)
 gtest_discover_tests(geometry_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} DISCOVERY_TIMEOUT 60)
 
 # The reference PyTorch code reads datasets with h5py: check that it reads ours unchanged.

@@ -41,5 +41,5 @@ with h5py.File(os.path.join(shapes, names[0], "vertices_normals_colors_voxels.hd
     cells = np.clip(((vertices + 0.5) * 64).astype(np.int32), 0, 63)
     assert np.all(voxels[0, cells[:, 0], cells[:, 1], cells[:, 2]] == 1.0)
     assert f["neighbours"].shape[0] == points and f["transform"].shape == (4, 4)
-    assert f.attrs["name"] == "model"
+    assert f.attrs["name"].decode() == "model"  # fixed-length strings: h5py gives bytes
 print("1 passed, 0 failed")

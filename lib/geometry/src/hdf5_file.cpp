@@ -1,5 +1,6 @@
 #include "hdf5_file.h"
 
+#include <algorithm>
 #include <fstream>
 #include <numeric>
 
@@ -165,14 +166,17 @@ std::vector<std::int32_t> File::read_ints(const std::string& name, int rank, std
 }
 
 void File::set_attribute(const std::string& name, const std::string& value) {
-  // A variable-length UTF-8 string: h5py reads it as a Python str.
+  // A fixed-length UTF-8 string, stored in the attribute itself. A variable-length one would live
+  // in the file's global heap, which HDF5 1.10.8 reads without bounds checks: a damaged heap
+  // makes it read past its buffer or loop for minutes (fuzz/known/shape). h5py reads it as bytes.
   const Id type(H5Tcopy(H5T_C_S1), H5Tclose);
-  H5Tset_size(type, H5T_VARIABLE);
+  H5Tset_size(type, std::max<std::size_t>(value.size(), 1));  // HDF5 has no string of size 0
+  H5Tset_strpad(type, H5T_STR_NULLPAD);
   H5Tset_cset(type, H5T_CSET_UTF8);
   const Id space(H5Screate(H5S_SCALAR), H5Sclose);
   const Id attribute(H5Acreate2(id_, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
-  const char* text = value.c_str();
-  if (!attribute.valid() || H5Awrite(attribute, type, &text) < 0) fail("cannot write attribute '" + name + "'");
+  const std::string stored = value.empty() ? std::string(1, '\0') : value;
+  if (!attribute.valid() || H5Awrite(attribute, type, stored.data()) < 0) fail("cannot write attribute '" + name + "'");
 }
 
 void File::set_attribute(const std::string& name, long value) {
@@ -186,13 +190,30 @@ void File::set_attribute(const std::string& name, long value) {
 std::string File::string_attribute(const std::string& name) const {
   if (H5Aexists(id_, name.c_str()) <= 0) fail("no attribute '" + name + "'");
   const Id attribute(H5Aopen(id_, name.c_str(), H5P_DEFAULT), H5Aclose);
+  const Id stored(H5Aget_type(attribute), H5Tclose);
+  const Id space(H5Aget_space(attribute), H5Sclose);
+  if (!stored.valid() || H5Tget_class(stored) != H5T_STRING || H5Sget_simple_extent_npoints(space) != 1) {
+    fail("attribute '" + name + "' is not one string");
+  }
   const Id type(H5Tcopy(H5T_C_S1), H5Tclose);
-  H5Tset_size(type, H5T_VARIABLE);
   H5Tset_cset(type, H5T_CSET_UTF8);
-  char* text = nullptr;
-  if (H5Aread(attribute, type, &text) < 0 || text == nullptr) fail("cannot read attribute '" + name + "'");
-  std::string value(text);
-  H5free_memory(text);
+  if (H5Tis_variable_str(stored) > 0) {
+    // Files written before fixed-length strings: read through the global heap (see set_attribute).
+    H5Tset_size(type, H5T_VARIABLE);
+    char* text = nullptr;
+    if (H5Aread(attribute, type, &text) < 0 || text == nullptr) fail("cannot read attribute '" + name + "'");
+    std::string value(text);
+    H5free_memory(text);
+    return value;
+  }
+  const std::size_t size = H5Tget_size(stored);
+  constexpr std::size_t kLargest = std::size_t{1} << 24;  // settings are kilobytes; a larger size is damage
+  if (size == 0 || size > kLargest) fail("attribute '" + name + "' has an impossible size");
+  H5Tset_size(type, size);
+  H5Tset_strpad(type, H5T_STR_NULLPAD);
+  std::string value(size, '\0');
+  if (H5Aread(attribute, type, value.data()) < 0) fail("cannot read attribute '" + name + "'");
+  value.resize(value.find('\0') == std::string::npos ? size : value.find('\0'));
   return value;
 }
 

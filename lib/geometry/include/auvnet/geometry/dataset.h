@@ -8,7 +8,7 @@
 // (the reference's), and our own: faces [P] i32 (source face of each point), neighbours [P,K]
 // i32 (-1 padded), neighbour_counts [P] i32, transform [4,4] f64 (source -> normalised frame),
 // prior_masks [P,C] f32 and prior_uv [P,2] f32 when a prior is set; attributes name, source,
-// material_count, prior, settings.
+// prior, settings (fixed-length UTF-8 strings: h5py gives bytes) and material_count.
 #include <filesystem>
 #include <string>
 #include <vector>
