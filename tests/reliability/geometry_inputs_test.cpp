@@ -247,6 +247,17 @@ TEST(AtomicFolder, AWritersErrorNamesTheTargetNotItsTemporaryName) {
   EXPECT_EQ(message, (dir / "shape/model.obj").string() + ": cannot write (disk full or no permission?)");
 }
 
+TEST(AtomicFolder, AFailedWriteRemovesTheFoldersMadeForItButNoOthers) {
+  // A full disk while auv-preprocess writes shapes/NAME/...hdf5 left an empty shapes/NAME behind.
+  ScratchDir dir;
+  write_file(dir / "shapes/kept/other.txt", "x");
+  const auto fail = [](const fs::path&) { throw geo::GeometryError("disk full"); };
+  EXPECT_THROW(geo::write_atomically(dir / "shapes/new/deeper/file.hdf5", fail), geo::GeometryError);
+  EXPECT_THROW(geo::write_atomically(dir / "shapes/kept/file.hdf5", fail), geo::GeometryError);
+  EXPECT_FALSE(fs::exists(dir / "shapes/new"));
+  EXPECT_TRUE(fs::exists(dir / "shapes/kept/other.txt"));
+}
+
 TEST(AtomicFolder, TemporaryNamesAreRecognisedExactly) {
   long pid = 0;
   EXPECT_TRUE(geo::is_temporary_name(".model.obj.tmp1234-7", &pid));

@@ -60,6 +60,12 @@ std::string with_target_name(std::string message, const std::string& temporary, 
 }  // namespace
 
 void write_atomically(const fs::path& target, const std::function<void(const fs::path&)>& write) {
+  // The folders made for the target, deepest first: a failed write removes them again (those still
+  // empty), so it leaves no trace, not even an empty shapes/NAME folder.
+  std::vector<fs::path> made;
+  for (fs::path folder = target.parent_path(); !folder.empty() && !fs::exists(folder); folder = folder.parent_path()) {
+    made.push_back(folder);
+  }
   std::error_code error;
   if (target.has_parent_path()) fs::create_directories(target.parent_path(), error);
   if (error) {
@@ -67,18 +73,22 @@ void write_atomically(const fs::path& target, const std::function<void(const fs:
                         error.message() + ")");
   }
   const fs::path temporary = temporary_beside(target);
+  const auto discard = [&] {
+    fs::remove_all(temporary, error);
+    for (const fs::path& folder : made) fs::remove(folder, error);  // fails, as it should, when not empty
+  };
   try {
     write(temporary);
     move_into_place(temporary, target);
   } catch (const fs::filesystem_error& e) {
-    fs::remove_all(temporary, error);
+    discard();
     throw GeometryError(target.string() + ": cannot write or move the finished file into place (" +
                         e.code().message() + ")");
   } catch (const GeometryError& e) {
-    fs::remove_all(temporary, error);
+    discard();
     throw GeometryError(with_target_name(e.what(), temporary.string(), target.string()));
   } catch (...) {
-    fs::remove_all(temporary, error);
+    discard();
     throw;
   }
 }
