@@ -86,10 +86,13 @@ TEST(GeneratorNetwork, MinibatchStddevAddsOneChannelThatSeesVariety) {
   EXPECT_GT(append_minibatch_stddev(varied)[0][2].mean().item<double>(), 1.0);
 }
 
-TEST(GeneratorTraining, DiscriminatorLearnsAndSamplesMoveTowardTheDataColour) {
+// Without augmentation, which hides exact colours from the discriminator and so needs far longer
+// than a test to be matched (the real runs keep it; gen_trained_model covers its code path).
+TEST(GeneratorTraining, DiscriminatorLearnsAndSamplesMoveTowardTheDataColours) {
   const TextureSet set = gen_two_colours();
   std::vector<GeneratorProgress> steps;
   GeneratorOptions options = gen_tiny_options(60);
+  options.augment = false;
   const std::unique_ptr<GeneratorModel> model =
       GeneratorModel::train(set, options, [&](const GeneratorProgress& p) { steps.push_back(p); });
   ASSERT_EQ(steps.size(), 60u);
@@ -99,16 +102,19 @@ TEST(GeneratorTraining, DiscriminatorLearnsAndSamplesMoveTowardTheDataColour) {
     for (size_t i = from; i < to; ++i) sum += steps[i].discriminator_loss;
     return sum / static_cast<double>(to - from);
   };
-  EXPECT_LT(mean_loss(40, 60), mean_loss(0, 5) - 0.05);
+  EXPECT_LT(mean_loss(40, 60), mean_loss(0, 5) - 0.1);
   EXPECT_GT(steps[3].r1, 0.0);  // step 4 of r1_every 4
   EXPECT_EQ(steps[4].r1, 0.0);
 
-  options.steps = 1;
-  const torch::Tensor data_mean = set.images.mean({0, 2, 3});
-  const auto distance = [&](const GeneratorModel& m) {
-    return (m.sample(32, 3).mean({0, 2, 3}) - data_mean).norm().item<double>();
+  // Each sample's mean colour against the nearer of the two data colours: a generator that
+  // learned something paints flat orange or flat blue, one that did not paints grey noise.
+  const torch::Tensor colours = set.images.index({torch::indexing::Slice(0, 2)}).mean({2, 3});  // orange, blue
+  const auto off_colour = [&](const GeneratorModel& m) {
+    const torch::Tensor means = m.sample(32, 3).mean({2, 3});
+    return torch::cdist(means, colours).amin(1).mean().item<double>();
   };
-  EXPECT_LT(distance(*model), distance(*GeneratorModel::train(set, options)));
+  options.steps = 1;
+  EXPECT_LT(off_colour(*model), off_colour(*GeneratorModel::train(set, options)) - 0.05);
 }
 
 TEST(GeneratorModel, SamplingIsSeeded) {
