@@ -38,3 +38,10 @@ if(TARGET auvnet::eval)
   target_link_libraries(untangle_cars PRIVATE auvnet::eval auvnet::texture auvnet::geometry CLI11::CLI11)
   target_compile_options(untangle_cars PRIVATE -Wall -Wextra)
 endif()
+
+# Texture synthesis (issue 18): KID, memorisation and diversity of auv-synth's models on held-out cars.
+if(TARGET auvnet::synth)
+  add_executable(synth_quality synth_quality.cpp)
+  target_link_libraries(synth_quality PRIVATE auvnet::synth auvnet::texture auvnet::common opencv_imgproc opencv_imgcodecs CLI11::CLI11)
+  target_compile_options(synth_quality PRIVATE -Wall -Wextra)
+endif()

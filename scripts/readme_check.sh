@@ -28,7 +28,8 @@ while (($#)); do
   shift
 done
 
-# Quick settings: "TOOL FLAG VALUE". The README's own value is replaced, or the flag added.
+# Quick settings: "TOOL FLAG VALUE", or "TOOL:SUBCOMMAND FLAG VALUE" for one subcommand's flag
+# (auv-synth train). The README's own value is replaced, or the flag added.
 QUICK=(
   "auv-fit --epochs-scale 0.01"
   "auv-export --size 256"
@@ -40,6 +41,7 @@ QUICK=(
   "auv-align2d --epochs 3"
   "auv-align2d --band-epochs 1"
   "auv-align2d --prior-epochs 1"
+  "auv-synth:train --steps 20"
 )
 
 # The README's ```sh blocks, one command per line (backslash continuations joined), without the
@@ -92,7 +94,7 @@ for command in "${commands[@]}"; do
   if ((quick)); then
     for rule in "${QUICK[@]}"; do
       read -r tool flag value <<<"$rule"
-      if [[ $command == *"/$tool "* ]]; then
+      if [[ $command == *"/${tool/:/ } "* ]]; then
         command=$(set_flag "$command" "$flag" "$value")
         used+=("$rule")
       fi

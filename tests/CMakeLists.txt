@@ -143,6 +143,21 @@ target_link_libraries(eval_tests PRIVATE auvnet::eval auvnet::learn_io auvnet::g
   GTest::gtest GTest::gtest_main)
 gtest_discover_tests(eval_tests DISCOVERY_TIMEOUT 60)
 
+add_executable(synth_tests
+  synth/generator_test.cpp
+  synth/metrics_test.cpp
+  synth/morphable_model_test.cpp
+  synth/synth_job_test.cpp
+  synth/texture_set_test.cpp
+  geometry/test_meshes.cpp
+)
+target_include_directories(synth_tests PRIVATE geometry ${PROJECT_SOURCE_DIR}/lib/synth/src)
+target_compile_definitions(synth_tests PRIVATE AUVNET_SHARED_DATA_DIR="${AUVNET_SHARED_DATA_DIR}"
+  AUVNET_SAMPLE_DATA_DIR="${AUVNET_SAMPLE_DATA_DIR}")
+target_link_libraries(synth_tests PRIVATE auvnet::synth auvnet::texture opencv_core opencv_imgcodecs
+  GTest::gtest GTest::gtest_main)
+gtest_discover_tests(synth_tests DISCOVERY_TIMEOUT 60)
+
 # Reliability (issue 21): bad inputs, damaged and interrupted runs, valid output files.
 add_subdirectory(reliability)
 

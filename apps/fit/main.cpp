@@ -12,6 +12,7 @@
 #include "auvnet/learn/cpu_allocator.h"
 #include "auvnet/learn/error.h"
 #include "auvnet/learn/io/fit.h"
+#include "device_option.h"
 #include "progress_bar.h"
 #include "cli_errors.h"
 
@@ -22,18 +23,6 @@ namespace {
 std::atomic<bool> stop_requested{false};
 
 extern "C" void request_stop(int) { stop_requested = true; }
-
-torch::Device parse_device(const std::string& name) {
-  if (name == "cpu") return torch::kCPU;
-  if (name.rfind("cuda", 0) == 0) {
-    if (!torch::cuda::is_available()) {
-      throw learn::LearnError("--device " + name + ": this LibTorch has no usable CUDA (Debian's is CPU-only; build "
-                              "against a CUDA LibTorch with -DTorch_DIR=...)");
-    }
-    return torch::Device(name);
-  }
-  throw learn::LearnError("--device " + name + ": expected cpu, cuda or cuda:N");
-}
 
 std::string epoch_line(const learn::EpochReport& r, int epochs) {
   char line[256];
@@ -68,7 +57,7 @@ int main(int argc, char** argv) {
       throw learn::LearnError("a new run needs --dataset and --preset (or --resume an existing one)");
     }
     torch::set_num_threads(threads);  // Debian's LibTorch starts with one thread
-    options.device = parse_device(device);
+    options.device = auvnet::apps::parse_device(device);
     // The training steps reuse their large CPU buffers instead of faulting fresh pages in each time.
     if (options.device.is_cpu()) learn::use_caching_cpu_allocator();
     std::signal(SIGINT, request_stop);
