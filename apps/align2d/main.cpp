@@ -1,6 +1,6 @@
 // auv-align2d: the 2D texture alignment experiment of the paper's Sec. 3.1 on a folder of face
 // photographs: warps them, trains the alignment module, reports the alignment error E next to the
-// identity map's E_0, and writes the Fig. 2 style figure.
+// identity map's E_0, and writes the Fig. 2 style figure and every photograph's aligned texture.
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
@@ -18,7 +18,8 @@ namespace align2d = auvnet::learn::align2d;
 int main(int argc, char** argv) {
   CLI::App app{"The 2D texture alignment experiment (AUV-Net Sec. 3.1): face photographs warped by random "
                "perspective maps are aligned by a basis generator, a UV mapper and a CNN encoder. Writes "
-               "figure.png and summary.json into --out."};
+               "figure.png, summary.json and aligned/ (every photograph's aligned texture, the figure's row (e), "
+               "as a gray PNG named after it: s1/1.pgm -> aligned/s1-1.png) into --out."};
   align2d::ExperimentOptions o;
   int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   std::uint64_t seed = 0;
@@ -84,7 +85,8 @@ int main(int argc, char** argv) {
                 r.baseline / r.error);
     std::printf("reconstruction PSNR %.2f dB  wall time %.0f s  %d images  %d epochs\n", r.psnr, r.seconds, r.images,
                 r.epochs);
-    std::printf("wrote %s and %s\n", r.figure.c_str(), r.summary.c_str());
+    std::printf("wrote %s, %s and %zu aligned textures in %s\n", r.figure.c_str(), r.summary.c_str(),
+                r.aligned_files.size(), r.aligned.c_str());
     return 0;
   });
 }

@@ -2,11 +2,14 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <fstream>
 #include <opencv2/imgcodecs.hpp>
 
 #include "auvnet/learn/align2d/align_trainer.h"
 #include "auvnet/learn/align2d/alignment_error.h"
 #include "auvnet/learn/error.h"
+#include "auvnet/learn/io/align2d_experiment.h"
 #include "auvnet/learn/io/align2d_figure.h"
 
 namespace align2d = auvnet::learn::align2d;
@@ -146,4 +149,61 @@ TEST(Align2dFigure, DrawsFiveRowsOfOneCellPerShownImage) {
   const cv::Mat splat = sheet(cv::Rect(34 + 2, 2 + 4 * (kSide + 2), kSide, kSide));
   EXPECT_GT(cv::mean(splat)[0], 5);
   fs::remove(file);
+}
+
+TEST(Align2dExperiment, WritesEveryInputsAlignedTextureAsInTheFiguresRowE) {
+  // A tiny experiment on 6 faces at 32 x 32 (too short to align well: this checks the files, the
+  // alignment itself is E's business).
+  constexpr int kSide = 32;
+  align2d::ExperimentOptions o;
+  o.faces = kFaces;
+  o.out = fs::path(testing::TempDir()) / "align2d-experiment";
+  fs::remove_all(o.out);
+  o.data = few(0.12);
+  o.data.side = kSide;
+  o.data.limit = 6;
+  o.net.encoder = {kSide, {8, 16}, 16, 8};
+  o.net.uv_mapper_width = 32;
+  o.net.generator = {32, 8};
+  o.train.epochs = 2;
+  o.train.prior_epochs = 1;
+  o.train.images_per_step = 3;
+  o.train.pixels_per_image = 64;
+  o.figure_columns = 3;
+  o.psnr_pixels = 64;
+  // An image of an earlier run must not survive in aligned/.
+  fs::create_directories(o.out / "aligned");
+  std::ofstream(o.out / "aligned" / "stale.png") << "x";
+  const align2d::ExperimentResult r = align2d::run_experiment(o, {});
+
+  ASSERT_EQ(r.aligned, o.out / "aligned");
+  ASSERT_EQ(r.aligned_files.size(), 6u);
+  std::vector<fs::path> listed;
+  for (const auto& entry : fs::directory_iterator(r.aligned)) listed.push_back(entry.path().filename());
+  std::sort(listed.begin(), listed.end());
+  EXPECT_EQ(listed, (std::vector<fs::path>{"s1-1.png", "s1-2.png", "s1-3.png", "s1-4.png", "s1-5.png", "s1-6.png"}));
+  EXPECT_EQ(r.aligned_files[1], r.aligned / "s1-2.png");
+  std::vector<cv::Mat> aligned;
+  for (const fs::path& file : r.aligned_files) {
+    aligned.push_back(cv::imread(file.string(), cv::IMREAD_UNCHANGED));
+    ASSERT_FALSE(aligned.back().empty()) << file;
+    EXPECT_EQ(aligned.back().type(), CV_8UC1) << file;
+    EXPECT_EQ(aligned.back().size(), cv::Size(kSide, kSide)) << file;
+  }
+  // The figure's row (e) shows the same textures: its column k is image 2 k.
+  const cv::Mat sheet = cv::imread(r.figure.string(), cv::IMREAD_GRAYSCALE);
+  ASSERT_FALSE(sheet.empty());
+  for (int k = 0; k < 3; ++k) {
+    const cv::Mat cell = sheet(cv::Rect(34 + 2 + k * (kSide + 2), 2 + 4 * (kSide + 2), kSide, kSide));
+    EXPECT_EQ(cv::norm(cell, aligned[static_cast<size_t>(2 * k)], cv::NORM_INF), 0) << "column " << k;
+  }
+  // Each aligned texture is its input moved by the learned map, not the warped input again (here
+  // 72-82 grey levels apart on average; the input itself would give 0).
+  const align2d::FaceSet faces = align2d::load_faces(kFaces, o.data);
+  for (int64_t i = 0; i < 6; ++i) {
+    const torch::Tensor input = (faces.images[i][0] * 255).round().to(torch::kUInt8).contiguous();
+    const cv::Mat warped(kSide, kSide, CV_8U, input.data_ptr());
+    EXPECT_GT(cv::norm(aligned[static_cast<size_t>(i)], warped, cv::NORM_L1) / (kSide * kSide), 10.0) << "image " << i;
+  }
+  fs::remove_all(o.out);
 }

@@ -29,6 +29,7 @@ nlohmann::json describe(const ExperimentOptions& o, const ExperimentResult& r) {
           {"identity_alignment_error", r.baseline},
           {"psnr_db", r.psnr},
           {"seconds", r.seconds},
+          {"aligned_textures", {{"folder", "aligned"}, {"count", r.aligned_files.size()}}},
           {"faces", o.faces.string()},
           {"data", {{"side", o.data.side}, {"face_height", o.data.face_height}, {"jitter", o.data.jitter},
                     {"grid", o.data.grid}, {"inset", o.data.inset}, {"seed", o.data.seed}}},
@@ -89,7 +90,7 @@ ExperimentResult run_experiment(const ExperimentOptions& options, const Experime
   // Measured again here (cheap) because the budget may stop training between two measurements.
   result.error = alignment_error(map_points(trainer.model(), faces.images, faces.warped_canonical));
 
-  say("measuring the reconstruction PSNR and drawing the figure");
+  say("measuring the reconstruction PSNR, drawing the figure and the aligned textures");
   result.psnr = reconstruction_psnr(trainer.model(), faces.images, options.psnr_pixels, options.train.seed);
   std::vector<int64_t> shown;
   const int columns = std::min(options.figure_columns, result.images);
@@ -97,6 +98,8 @@ ExperimentResult run_experiment(const ExperimentOptions& options, const Experime
   fs::create_directories(options.out);
   result.figure = options.out / "figure.png";
   write_figure(trainer.model(), faces, shown, result.figure);
+  result.aligned = options.out / "aligned";
+  result.aligned_files = write_aligned_textures(trainer.model(), faces, fit_window(trainer.model(), faces), result.aligned);
   result.seconds = clock.elapsed();
   result.summary = options.out / "summary.json";
   write_text(result.summary, describe(options, result).dump(2) + "\n");

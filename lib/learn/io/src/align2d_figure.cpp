@@ -3,8 +3,11 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/photo.hpp>
+#include <fstream>
 #include <string>
 
+#include "auvnet/geometry/atomic_file.h"
+#include "auvnet/geometry/error.h"
 #include "auvnet/learn/error.h"
 #include "text_file.h"
 
@@ -26,6 +29,12 @@ torch::Tensor stretched(const torch::Tensor& values) {  // to [0, 1], for basis 
   return (values - lo) / (hi - lo).clamp_min(1e-12);
 }
 
+std::string figure_png_bytes(const cv::Mat& image, const std::filesystem::path& file) {
+  std::vector<uchar> bytes;
+  if (!cv::imencode(".png", image, bytes)) throw LearnError(file.string() + ": cannot encode the image as PNG");
+  return std::string(bytes.begin(), bytes.end());
+}
+
 }  // namespace
 
 UvWindow fit_window(const torch::Tensor& uv, const torch::Tensor& canonical) {
@@ -40,6 +49,11 @@ UvWindow fit_window(const torch::Tensor& uv, const torch::Tensor& canonical) {
     throw LearnError("align2d figure: the canonical points collapse to a line or a point in UV");
   }
   return window;
+}
+
+UvWindow fit_window(AlignNet& net, const FaceSet& faces) {
+  torch::NoGradGuard no_grad;
+  return fit_window(map_points(net, faces.images, faces.warped_canonical), faces.canonical);
 }
 
 torch::Tensor window_uv(const UvWindow& window, int side) {
@@ -83,7 +97,7 @@ void write_figure(AlignNet& net, const FaceSet& faces, const std::vector<int64_t
   if (shown.empty()) throw LearnError("align2d figure: no images to show");
   const int side = static_cast<int>(faces.images.size(2));
   const auto columns = static_cast<int>(shown.size());
-  const UvWindow window = fit_window(map_points(net, faces.images, faces.warped_canonical), faces.canonical);
+  const UvWindow window = fit_window(net, faces);
   const torch::Tensor texels = window_uv(window, side);
   const torch::Tensor basis = net->basis(texels);  // [S * S, N]
   const torch::Tensor chosen = faces.images.index_select(0, torch::tensor(shown, torch::kInt64));
@@ -109,9 +123,38 @@ void write_figure(AlignNet& net, const FaceSet& faces, const std::vector<int64_t
       cell.copyTo(sheet(cv::Rect(kLabel + kGap + k * (side + kGap), top, side, side)));
     }
   }
-  std::vector<uchar> bytes;
-  if (!cv::imencode(".png", sheet, bytes)) throw LearnError(file.string() + ": cannot encode the figure as PNG");
-  write_text(file, std::string(bytes.begin(), bytes.end()));
+  write_text(file, figure_png_bytes(sheet, file));
+}
+
+std::string aligned_texture_name(const std::string& face_name) {
+  std::string name = face_name;
+  for (char& c : name) {
+    if (c == '/' || c == '\\') c = '-';
+  }
+  return name + ".png";
+}
+
+std::vector<std::filesystem::path> write_aligned_textures(AlignNet& net, const FaceSet& faces, const UvWindow& window,
+                                                          const std::filesystem::path& folder) {
+  torch::NoGradGuard no_grad;
+  std::vector<std::filesystem::path> files;
+  for (const std::string& name : faces.names) files.push_back(folder / aligned_texture_name(name));
+  try {
+    geometry::write_atomically(folder, [&](const std::filesystem::path& temporary) {
+      std::filesystem::create_directory(temporary);
+      for (size_t i = 0; i < files.size(); ++i) {
+        const std::filesystem::path file = temporary / files[i].filename();
+        const std::string bytes = figure_png_bytes(splat_texture(net, faces, static_cast<int64_t>(i), window), file);
+        std::ofstream out(file, std::ios::binary);
+        out << bytes;
+        out.close();
+        if (!out) throw geometry::GeometryError(file.string() + ": cannot write (disk full or no permission?)");
+      }
+    });
+  } catch (const geometry::GeometryError& e) {
+    throw LearnError(e.what());
+  }
+  return files;
 }
 
 }  // namespace auvnet::learn::align2d

@@ -1,10 +1,11 @@
 #pragma once
 // The whole 2D alignment experiment behind auv-align2d: load and warp the faces, train the
 // alignment module, measure the alignment error E against the identity map's E_0 along the way,
-// and write the figure and a summary into an output folder.
+// and write the figure, every image's aligned texture and a summary into an output folder.
 #include <filesystem>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "auvnet/learn/align2d/align_trainer.h"
 #include "auvnet/learn/io/align2d_faces.h"
@@ -13,7 +14,7 @@ namespace auvnet::learn::align2d {
 
 struct ExperimentOptions {
   std::filesystem::path faces;  // the ORL folder
-  std::filesystem::path out;    // gets figure.png and summary.json
+  std::filesystem::path out;    // gets figure.png, aligned/ and summary.json
   FaceSetOptions data;
   AlignNetOptions net;
   TrainOptions train;
@@ -40,6 +41,10 @@ struct ExperimentResult {
   double psnr = 0;      // dB, reconstruction
   double seconds = 0;   // wall time, loading to figure
   std::filesystem::path figure, summary;
+  // OUT/aligned: one 1-channel PNG per image, its figure row (e) texture, named by
+  // aligned_texture_name ("s1/1" -> s1-1.png); `aligned_files` in image order.
+  std::filesystem::path aligned;
+  std::vector<std::filesystem::path> aligned_files;
 };
 
 // Throws LearnError with the file and the problem.
