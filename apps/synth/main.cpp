@@ -107,8 +107,8 @@ int main(int argc, char** argv) {
     if (*sample) {
       const auto model = synth::load_texture_model(sample_model, on);
       synth::write_samples(*model, options, [](const std::string& line) { std::printf("%s\n", line.c_str()); });
-      std::printf("wrote %d samples of the %s model into %s (sheet.png)\n", options.count, model->kind().c_str(),
-                  options.out.c_str());
+      std::printf("wrote %d samples of the %s model into %s (open %s in a browser)\n", options.count,
+                  model->kind().c_str(), options.out.c_str(), (options.out / "index.html").c_str());
       return 0;
     }
     const synth::TextureSet all = synth::read_texture_source(train_source, size, train_blur);

@@ -99,6 +99,9 @@ TEST(SynthJob, SamplesAreWrittenOnEveryShapeWithSheets) {
   EXPECT_GE(sheet.cols, 3 * 32);
   EXPECT_GE(sheet.rows, 2 * 32);
   EXPECT_FALSE(cv::imread((options.out / "interpolation.png").string()).empty());
+  const std::string page = auvnet::test::read_file(options.out / "index.html");
+  EXPECT_NE(page.find("blue/sample-02"), std::string::npos);
+  EXPECT_NE(page.find("interpolation.png"), std::string::npos);
   EXPECT_EQ(messages.size(), 4u);  // one per sample, one for the interpolation
 }
 

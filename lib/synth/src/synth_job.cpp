@@ -12,6 +12,7 @@
 #include "auvnet/synth/error.h"
 #include "auvnet/texture/error.h"
 #include "auvnet/texture/render.h"
+#include "auvnet/texture/results_page.h"
 #include "auvnet/texture/transfer.h"
 
 namespace fs = std::filesystem;
@@ -192,6 +193,20 @@ void write_samples(const TextureModel& model, const SampleOptions& options,
     job_write_png(options.out / "interpolation.png", sheet);
     message("interpolation from " + options.between[0] + " to " + options.between[1] + " written");
   }
+
+  // The page: every sample turnable on the first shape (each GLB is embedded, so not all shapes),
+  // then the sheets.
+  texture::ResultsPage page;
+  page.title = "auv-synth: " + std::to_string(options.count) + " sampled textures (" + model.kind() + " model)";
+  page.exports = options.out;
+  if (dress) {
+    for (const std::string& column : columns) page.shapes.push_back(shapes[0] + "/" + column);
+  }
+  page.images.push_back({"sheet.png: " + std::string(dress ? "rows: shapes, columns: samples" : "the samples"),
+                         options.out / "sheet.png"});
+  if (ends.defined()) page.images.push_back({"interpolation.png: " + options.between[0] + " to " + options.between[1],
+                                             options.out / "interpolation.png"});
+  job_rethrowing([&] { texture::write_results_page(options.out / "index.html", page); });
 }
 
 }  // namespace auvnet::synth

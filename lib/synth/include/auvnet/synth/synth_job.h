@@ -51,7 +51,8 @@ struct SampleOptions {
 // Writes into OUT: textures/sample-K.png (each sample's stitched charts), with exports SHAPE/sample-K/
 // (model.obj, model.mtl, chart-K.png, model.glb), sheet.png (rows: shapes, columns: samples; the
 // textures themselves without exports) and, with `between`, interpolation.png (the textures on
-// the way, and with exports the first shape wearing them). Each file is written atomically.
+// the way, and with exports the first shape wearing them) and index.html (every sample turnable on
+// the first shape, and the sheets; texture/results_page.h). Each file is written atomically.
 // Throws SynthError for bad options (unknown shapes, count < 1) before anything is written.
 void write_samples(const TextureModel& model, const SampleOptions& options,
                    const std::function<void(const std::string&)>& message);
