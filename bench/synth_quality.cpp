@@ -6,6 +6,7 @@
 // mirrored at random (what a texture model sees when every shape has its own UV layout).
 // Features: the fixed random CNN of lib/synth/features.h (no downloaded weights exist here).
 // Usage: synth_quality --exports EXPORTS --holdout A,B,... --model linear.pt --model generator.pt
+//        (or --images FOLDER: aligned images, textures only); bench/synth_quality.sh runs it all.
 #include <CLI/CLI.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -71,13 +72,14 @@ struct Row {
 
 int main(int argc, char** argv) {
   CLI::App app{"KID, memorisation and diversity of texture models' samples on held-out exported shapes"};
-  fs::path exports;
+  synth::TextureSource source;
   std::vector<std::string> holdout;
   std::vector<fs::path> model_files;
   int size = 64, views = 8, render = 128, per_shape = 5, threads = 1;
   double blur = 1.0;
   std::uint64_t seed = 0;
-  app.add_option("--exports", exports, "auv-export folder of every shape")->required();
+  app.add_option("--exports", source.exports, "auv-export folder of every shape (renders and textures are scored)");
+  app.add_option("--images", source.images, "Or a folder of aligned images (only the textures are scored)");
   app.add_option("--holdout", holdout, "Shapes held out of the models' training")->required()->delimiter(',');
   app.add_option("--model", model_files, "Model files (auv-synth train --holdout the same shapes)")->required();
   app.add_option("--size", size, "Chart side the models were trained at")->capture_default_str();
@@ -93,7 +95,9 @@ int main(int argc, char** argv) {
   torch::set_num_threads(threads);
   auvnet::Stopwatch clock;
 
-  const synth::TextureSet all = synth::read_exported_textures(exports, size, blur);
+  const fs::path& exports = source.exports;
+  const bool shapes = !exports.empty();
+  const synth::TextureSet all = synth::read_texture_source(source, size, blur);
   const synth::TextureSet training = synth::leave_out(all, holdout);
   std::vector<int64_t> held_rows;
   for (const std::string& name : holdout) {
@@ -118,10 +122,10 @@ int main(int argc, char** argv) {
 
   const synth::FeatureExtractor features;
   std::vector<torch::Tensor> real_views;
-  for (const std::string& name : holdout) {
+  for (const std::string& name : shapes ? holdout : std::vector<std::string>{}) {
     for (auto& v : views_of(texture::transfer(exports, name, name), views, render)) real_views.push_back(v);
   }
-  const torch::Tensor real_view_features = features.extract(torch::stack(real_views));
+  const torch::Tensor real_view_features = shapes ? features.extract(torch::stack(real_views)) : torch::Tensor();
   const torch::Tensor held_features = features.extract(held_textures);
   const torch::Tensor training_features = features.extract(training.images);
   const double real_diversity = synth::diversity(training_features);
@@ -135,27 +139,34 @@ int main(int argc, char** argv) {
   for (const Row& row : rows) {
     // Renders: each held-out shape in its share of the row's textures (every model has the
     // training set's chart layout, as the control has).
-    std::vector<torch::Tensor> dressed;
-    for (int s = 0; s < samples; ++s) {
-      const auto mesh = synth::dress_shape(exports, holdout[s % holdout.size()], row.textures[s % row.textures.size(0)], control);
-      for (auto& v : views_of(mesh, views, render)) dressed.push_back(v);
-    }
-    sheet_labels.push_back(row.name.substr(0, 14));
-    sheet_rows.emplace_back();
-    for (size_t v = 1; v < std::min<size_t>(dressed.size(), 8 * views); v += views) {  // a 3/4 view of 8 shapes
-      const torch::Tensor rgb = (dressed[v].permute({1, 2, 0}) * 255).round().to(torch::kUInt8).contiguous();
-      cv::Mat bgr;
-      cv::cvtColor(cv::Mat(render, render, CV_8UC3, rgb.data_ptr()), bgr, cv::COLOR_RGB2BGR);
-      sheet_rows.back().push_back(bgr);
+    std::string render_kid = "–";
+    if (shapes) {
+      std::vector<torch::Tensor> dressed;
+      for (int s = 0; s < samples; ++s) {
+        const auto mesh =
+            synth::dress_shape(exports, holdout[s % holdout.size()], row.textures[s % row.textures.size(0)], control);
+        for (auto& v : views_of(mesh, views, render)) dressed.push_back(v);
+      }
+      const synth::KidResult kid = synth::kid(features.extract(torch::stack(dressed)), real_view_features, {100, 1000, seed});
+      char text[64];
+      std::snprintf(text, sizeof text, "%.1f ± %.1f", 1000 * kid.mean, 1000 * kid.stddev);
+      render_kid = text;
+      sheet_labels.push_back(row.name.substr(0, 14));
+      sheet_rows.emplace_back();
+      for (size_t v = 1; v < std::min<size_t>(dressed.size(), 8 * views); v += views) {  // a 3/4 view of 8 shapes
+        const torch::Tensor rgb = (dressed[v].permute({1, 2, 0}) * 255).round().to(torch::kUInt8).contiguous();
+        cv::Mat bgr;
+        cv::cvtColor(cv::Mat(render, render, CV_8UC3, rgb.data_ptr()), bgr, cv::COLOR_RGB2BGR);
+        sheet_rows.back().push_back(bgr);
+      }
     }
     const torch::Tensor texture_features = features.extract(row.textures);
-    const synth::KidResult renders = synth::kid(features.extract(torch::stack(dressed)), real_view_features, {100, 1000, seed});
     const synth::KidResult images = synth::kid(texture_features, held_features, {100, 1000, seed});
     const synth::Memorisation copies = synth::memorisation(texture_features, training_features);
-    std::printf("| %s | %.1f ± %.1f | %.1f ± %.1f | %.3f / %.3f | %.3f / %.3f |\n", row.name.c_str(),
-                1000 * renders.mean, 1000 * renders.stddev, 1000 * images.mean, 1000 * images.stddev,
+    std::printf("| %s | %s | %.1f ± %.1f | %.3f / %.3f | %.3f / %.3f |\n", row.name.c_str(), render_kid.c_str(),
+                1000 * images.mean, 1000 * images.stddev,
                 copies.sample_median, copies.training_median, synth::diversity(texture_features), real_diversity);
   }
-  if (!sheet.empty()) cv::imwrite(sheet.string(), texture::contact_sheet(sheet_rows, sheet_labels, {}));
+  if (!sheet.empty() && shapes) cv::imwrite(sheet.string(), texture::contact_sheet(sheet_rows, sheet_labels, {}));
   std::printf("(%.0f s in all)\n", clock.elapsed());
 }
