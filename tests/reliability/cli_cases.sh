@@ -6,7 +6,7 @@
 set -uo pipefail
 APPS=$1 SOURCE=$2 WORK=$3 CASE=$4
 PRE=$APPS/preprocess/auv-preprocess FIT=$APPS/fit/auv-fit EXPORT=$APPS/export/auv-export
-TRANSFER=$APPS/transfer/auv-transfer
+TRANSFER=$APPS/transfer/auv-transfer SYNTH=$APPS/synth/auv-synth
 
 fail() { echo "FAIL ($CASE): $*"; exit 1; }
 
@@ -249,7 +249,11 @@ valid-glb)
   # Khronos's validator on every GLB the tools wrote from the sample cars: zero errors.
   [ -n "${GLTF_VALIDATOR:-}" ] && [ -f "$GLTF_VALIDATOR/index.js" ] || { echo "SKIP: gltf-validator not installed (scripts/setup.sh)"; exit 77; }
   $TRANSFER --exports "$WORK/export" --grid 2 --cell 32 --out "$WORK/$CASE/transfer" || fail "auv-transfer"
-  node "$SOURCE/tests/reliability/validate_glb.js" "$WORK"/export/*/model.glb "$WORK/$CASE/transfer/transfer.glb" || fail "validator"
+  $SYNTH train --exports "$WORK/export" --size 16 --out "$WORK/$CASE/linear.pt" || fail "auv-synth train"
+  $SYNTH sample --model "$WORK/$CASE/linear.pt" --exports "$WORK/export" --count 2 --cell 32 --out "$WORK/$CASE/synth" \
+    || fail "auv-synth sample"
+  node "$SOURCE/tests/reliability/validate_glb.js" "$WORK"/export/*/model.glb "$WORK/$CASE/transfer/transfer.glb" \
+    "$WORK/$CASE"/synth/*/sample-*/model.glb || fail "validator"
   ;;
 killed-preprocess)
   # One shape after the other, 20000 points each so that the writes are a good part of the run. A
