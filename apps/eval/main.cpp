@@ -17,8 +17,8 @@
 namespace eval = auvnet::eval;
 
 int main(int argc, char** argv) {
-  CLI::App app{"Evaluates a run: one-shot part segmentation IoU (learned, learned-uv, prior-only, nearest neighbour, "
-               "nearest in the unit box) over "
+  CLI::App app{"Evaluates a run: one-shot part segmentation IoU (learned, learned-uv, learned-box, prior-only, "
+               "nearest neighbour, nearest in the unit box) over "
                "exemplars, and the distortion, overlap and texel utilisation of its aligned UV maps."};
   eval::EvalOptions options;
   std::filesystem::path json_out, markdown_out;

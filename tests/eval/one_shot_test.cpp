@@ -47,6 +47,10 @@ TEST(OneShot, EveryMethodReadsItsOwnMapOfTheSamePoints) {
   const ExemplarScores scores = score_exemplar(shapes, 0, 1, prior_frames(shapes, 1), 64);
   ASSERT_EQ(scores.mean.size(), std::size(kMethods));
   for (size_t m = 0; m < std::size(kMethods); ++m) {
+    if (kMethods[m] == Method::learned_box) {  // half of its coordinates mirrored: no one answer there
+      EXPECT_EQ(scores.shape_mean[m].front(), 1.0);
+      continue;
+    }
     const bool learned = kMethods[m] == Method::learned || kMethods[m] == Method::learned_uv;
     EXPECT_EQ(scores.shape_mean[m], (std::vector<double>{1.0, learned ? 0.0 : 1.0})) << method_name(kMethods[m]);
   }
@@ -121,16 +125,19 @@ texture::ChartFrames hand_counted_frame() {
 // chart 0): e0 (0; 0; .5 .4), e1 (1; 0; .9 .1), e2 (2; 1; .1 .9), e3 (4; 1; .3 .95).
 //
 // The target's four points, truth 0 0 1 1, and what each method gives them:
-//   t  x    learned (chart, tex)  prior tex (chart 1)  learned  learned-uv     prior  nearest  nearest-box
-//   t0 2    0  .8  .2             .1 .3                 0       0 (e1 .14)     0      1 (e2)   0 (0 -> e0)
-//   t1 2.4  1  .7  .1             .9 .7                 -1      0 (e1 .2, *)   1      1 (e2)   0 (.067 -> e0)
-//   t2 6    0  .45 .55            .2 .4                 1       0 (e0 .16)     0      1 (e3)   1 (.667 -> e2)
-//   t3 8    0  .2  .8             .8 .9                 1       1 (e2 .14)     1      1 (e3)   1 (1 -> e3)
+//   t  x    learned (chart, tex)  prior tex (chart 1)  learned  learned-uv     learned-box    prior  nearest  nearest-box
+//   t0 2    0  .8  .2             .1 .3                 0       0 (e1 .14)     0 (e1 .083)    0      1 (e2)   0 (0 -> e0)
+//   t1 2.4  1  .7  .1             .9 .7                 -1      0 (e1 .2, *)   0 (e1 .074, *) 1      1 (e2)   0 (.067 -> e0)
+//   t2 6    0  .45 .55            .2 .4                 1       0 (e0 .16)     1 (e2 .273)    0      1 (e3)   1 (.667 -> e2)
+//   t3 8    0  .2  .8             .8 .9                 1       1 (e2 .14)     1 (e3 .033)    1      1 (e3)   1 (1 -> e3)
 // (*: the exemplar has no point in chart 1, so the nearest over all charts. nearest-box: x scaled
-// to the unit box, the exemplar's 0 .25 .5 1, the target's 0 .067 .667 1.)
+// to the unit box, the exemplar's 0 .25 .5 1, the target's 0 .067 .667 1. learned-box: squared
+// distances over texture coordinates and box-scaled x together; t2 is nearer e0 in texture
+// coordinates alone, nearer e2 once x counts: e0 .025 + .444, e2 .245 + .028.)
 // IoU per part = |truth and predicted| / |truth or predicted|:
 //   learned     [0 -1 1 1]  part 0: 1/2  part 1: 2/2  mean 3/4
 //   learned-uv  [0 0 0 1]   part 0: 2/3  part 1: 1/2  mean 7/12
+//   learned-box [0 0 1 1]   part 0: 1    part 1: 1    mean 1
 //   prior       [0 1 0 1]   part 0: 1/3  part 1: 1/3  mean 1/3
 //   nearest     [1 1 1 1]   part 0: 0/2  part 1: 2/4  mean 1/4
 //   nearest-box [0 0 1 1]   part 0: 1    part 1: 1    mean 1
@@ -163,10 +170,10 @@ TEST(OneShot, EveryMethodsIouOnHandPlacedPointsIsTheHandCountedOne) {
 
   const ExemplarScores scores = score_exemplar(shapes, 1, 2, hand_counted_frame(), 16);
   EXPECT_EQ(scores.exemplar, "exemplar");
-  // kMethods order: learned, learned-uv, prior, nearest, nearest-box.
-  const std::vector<double> target{3.0 / 4, 7.0 / 12, 1.0 / 3, 1.0 / 4, 1.0};
-  const std::vector<double> target_part0{1.0 / 2, 2.0 / 3, 1.0 / 3, 0.0, 1.0};
-  const std::vector<double> target_part1{1.0, 1.0 / 2, 1.0 / 3, 1.0 / 2, 1.0};
+  // kMethods order: learned, learned-uv, learned-box, prior, nearest, nearest-box.
+  const std::vector<double> target{3.0 / 4, 7.0 / 12, 1.0, 1.0 / 3, 1.0 / 4, 1.0};
+  const std::vector<double> target_part0{1.0 / 2, 2.0 / 3, 1.0, 1.0 / 3, 0.0, 1.0};
+  const std::vector<double> target_part1{1.0, 1.0 / 2, 1.0, 1.0 / 3, 1.0 / 2, 1.0};
   ASSERT_EQ(scores.shape_mean.size(), target.size());
   for (size_t m = 0; m < target.size(); ++m) {
     const std::string name = method_name(kMethods[m]);

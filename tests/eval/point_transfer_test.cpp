@@ -98,5 +98,24 @@ TEST(ChartNearestLabels, APointInAChartWithoutLabelledExemplarPointsTakesTheNear
   EXPECT_THROW(chart_nearest_labels((-chart.array()).matrix(), tex, labels, target_chart, target_tex), EvalError);
 }
 
+TEST(ChartNearestLabels, TextureAndBoxCoordinatesLetThe3DPositionBreakATextureTie) {
+  // Two exemplar points at one texture coordinate, at the two ends of the shape: texture
+  // coordinates alone cannot tell them apart, texture_and_box can.
+  Eigen::MatrixXd tex(2, 2), points(2, 3);
+  tex << 0.5, 0.5, 0.5, 0.5;
+  points << 0, 0, 0, 10, 2, 1;
+  const Eigen::Vector2i chart(0, 0), labels(7, 8);
+  const Eigen::MatrixXd joint = texture_and_box(tex, points);
+  ASSERT_EQ(joint.cols(), 5);
+  EXPECT_EQ(joint.row(1), (Eigen::RowVectorXd(5) << 0.5, 0.5, 1, 1, 1).finished());
+  // The target is the same shape at twice the size, its points in the other order.
+  Eigen::MatrixXd target_points = 2 * points.colwise().reverse();
+  EXPECT_EQ(chart_nearest_labels(chart, joint, labels, chart, texture_and_box(tex, target_points)),
+            Eigen::Vector2i(8, 7));
+  EXPECT_THROW(texture_and_box(tex, points.topRows(1)), EvalError);
+  EXPECT_THROW(chart_nearest_labels(chart, joint, labels, chart, tex), EvalError);
+  EXPECT_THROW(chart_nearest_labels(chart, joint.leftCols(3), labels, chart, joint.leftCols(3)), EvalError);
+}
+
 }  // namespace
 }  // namespace auvnet::eval

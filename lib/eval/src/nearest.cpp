@@ -64,5 +64,6 @@ Eigen::Index NearestPointsIn<Dim>::nearest(const Point& query, double* squared_d
 
 template class NearestPointsIn<2>;
 template class NearestPointsIn<3>;
+template class NearestPointsIn<5>;
 
 }  // namespace auvnet::eval

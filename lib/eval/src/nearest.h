@@ -1,5 +1,5 @@
 #pragma once
-// Nearest-point queries in 2D or 3D (a nanoflann k-d tree), private to the evaluation layer.
+// Nearest-point queries in 2, 3 or 5 dimensions (a nanoflann k-d tree), private to the evaluation layer.
 #include <Eigen/Core>
 #include <memory>
 
@@ -25,5 +25,6 @@ using NearestPoints = NearestPointsIn<3>;
 using NearestPoints2d = NearestPointsIn<2>;
 extern template class NearestPointsIn<2>;
 extern template class NearestPointsIn<3>;
+extern template class NearestPointsIn<5>;
 
 }  // namespace auvnet::eval

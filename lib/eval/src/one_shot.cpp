@@ -13,6 +13,7 @@ std::string method_name(Method method) {
   switch (method) {
     case Method::learned: return "learned";
     case Method::learned_uv: return "learned-uv";
+    case Method::learned_box: return "learned-box";
     case Method::prior: return "prior";
     case Method::nearest: return "nearest";
     case Method::nearest_box: return "nearest-box";
@@ -70,6 +71,9 @@ Eigen::VectorXi carry_labels(Method method, const ShapeEval& e, const ExemplarLa
       for (Eigen::Index i = 0; i < n; ++i) predicted[i] = labels.learned.at(t.learned_chart[i], t.learned_tex.row(i).transpose());
       return predicted;
     case Method::learned_uv: return chart_nearest_labels(e.learned_chart, e.learned_tex, e.truth, t.learned_chart, t.learned_tex);
+    case Method::learned_box:
+      return chart_nearest_labels(e.learned_chart, texture_and_box(e.learned_tex, e.points), e.truth, t.learned_chart,
+                                  texture_and_box(t.learned_tex, t.points));
     case Method::prior:
       for (Eigen::Index i = 0; i < n; ++i) {
         const int k = t.prior_chart[i];

@@ -65,17 +65,13 @@ Eigen::VectorXi nearest_labels(const Eigen::MatrixXd& from_points, const Eigen::
   return labels;
 }
 
-Eigen::VectorXi chart_nearest_labels(const Eigen::VectorXi& from_chart, const Eigen::MatrixXd& from_tex,
-                                     const Eigen::VectorXi& from_labels, const Eigen::VectorXi& to_chart,
-                                     const Eigen::MatrixXd& to_tex) {
-  check_size("chart_nearest_labels: the row count of from_tex", from_tex.rows(), from_chart.size());
-  check_size("chart_nearest_labels: the size of from_labels", from_labels.size(), from_chart.size());
-  check_size("chart_nearest_labels: the row count of to_tex", to_tex.rows(), to_chart.size());
-  check_size("chart_nearest_labels: the column count of from_tex", from_tex.cols(), 2);
-  check_size("chart_nearest_labels: the column count of to_tex", to_tex.cols(), 2);
-  if ((from_chart.size() && from_chart.minCoeff() < 0) || (to_chart.size() && to_chart.minCoeff() < 0)) {
-    throw EvalError("chart_nearest_labels: a negative chart index");
-  }
+namespace {
+
+// chart_nearest_labels for Dim coordinate columns.
+template <int Dim>
+Eigen::VectorXi chart_nearest(const Eigen::VectorXi& from_chart, const Eigen::MatrixXd& from_coords,
+                              const Eigen::VectorXi& from_labels, const Eigen::VectorXi& to_chart,
+                              const Eigen::MatrixXd& to_coords) {
   const std::vector<Eigen::Index> all = labelled(from_labels);
   std::vector<std::vector<Eigen::Index>> per_chart;
   for (Eigen::Index i : all) {
@@ -83,21 +79,46 @@ Eigen::VectorXi chart_nearest_labels(const Eigen::VectorXi& from_chart, const Ei
     if (k >= per_chart.size()) per_chart.resize(k + 1);
     per_chart[k].push_back(i);
   }
-  std::vector<std::unique_ptr<NearestPoints2d>> trees;
-  for (const auto& rows : per_chart) trees.push_back(tree_of<2>(from_tex, rows));
-  const auto any_chart = tree_of<2>(from_tex, all);
+  std::vector<std::unique_ptr<NearestPointsIn<Dim>>> trees;
+  for (const auto& rows : per_chart) trees.push_back(tree_of<Dim>(from_coords, rows));
+  const auto any_chart = tree_of<Dim>(from_coords, all);
 
   Eigen::VectorXi labels = Eigen::VectorXi::Constant(to_chart.size(), -1);
   if (!any_chart) return labels;
   for (Eigen::Index i = 0; i < to_chart.size(); ++i) {
     const size_t k = static_cast<size_t>(to_chart[i]);
-    const Eigen::Vector2d query = to_tex.row(i).transpose();
+    const Eigen::Matrix<double, Dim, 1> query = to_coords.row(i).transpose();
     const bool own = k < trees.size() && trees[k];
     const Eigen::Index hit = own ? per_chart[k][static_cast<size_t>(trees[k]->nearest(query))]
                                  : all[static_cast<size_t>(any_chart->nearest(query))];
     labels[i] = from_labels[hit];
   }
   return labels;
+}
+
+}  // namespace
+
+Eigen::VectorXi chart_nearest_labels(const Eigen::VectorXi& from_chart, const Eigen::MatrixXd& from_coords,
+                                     const Eigen::VectorXi& from_labels, const Eigen::VectorXi& to_chart,
+                                     const Eigen::MatrixXd& to_coords) {
+  check_size("chart_nearest_labels: the row count of from_coords", from_coords.rows(), from_chart.size());
+  check_size("chart_nearest_labels: the size of from_labels", from_labels.size(), from_chart.size());
+  check_size("chart_nearest_labels: the row count of to_coords", to_coords.rows(), to_chart.size());
+  check_size("chart_nearest_labels: the column count of to_coords", to_coords.cols(), from_coords.cols());
+  if ((from_chart.size() && from_chart.minCoeff() < 0) || (to_chart.size() && to_chart.minCoeff() < 0)) {
+    throw EvalError("chart_nearest_labels: a negative chart index");
+  }
+  if (from_coords.cols() == 2) return chart_nearest<2>(from_chart, from_coords, from_labels, to_chart, to_coords);
+  check_size("chart_nearest_labels: the column count of from_coords (2 or 5)", from_coords.cols(), 5);
+  return chart_nearest<5>(from_chart, from_coords, from_labels, to_chart, to_coords);
+}
+
+Eigen::MatrixXd texture_and_box(const Eigen::MatrixXd& tex, const Eigen::MatrixXd& points) {
+  check_size("texture_and_box: the column count of tex", tex.cols(), 2);
+  check_size("texture_and_box: the row count of points", points.rows(), tex.rows());
+  Eigen::MatrixXd joint(tex.rows(), 5);
+  joint << tex, unit_box(points);
+  return joint;
 }
 
 }  // namespace auvnet::eval

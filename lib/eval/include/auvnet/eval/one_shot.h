@@ -1,12 +1,14 @@
 #pragma once
 // The one-shot part segmentation protocol (paper Sec. 4.1): label one exemplar shape, carry its
 // labels to every other shape, score per shape, average over shapes, repeat for several exemplars.
-// Five ways of carrying labels, all on the same evaluated points of the same shapes, with the same
+// Six ways of carrying labels, all on the same evaluated points of the same shapes, with the same
 // exemplars and truth (only the exemplar's labelled faces or points carry labels):
 //   learned      the exemplar's labels rasterised into its aligned chart images; a point reads the
 //                label at its learned chart and texture coordinate
 //   learned-uv   the label of the exemplar's nearest point in aligned texture space within the
 //                same learned chart (over all charts where the exemplar has no point in it)
+//   learned-box  as learned-uv, in texture coordinates and the box-scaled 3D position together
+//                (texture_and_box): the aligned map read with the 3D frame
 //   prior        as learned, through the prior alone (its chart rule and UV projection, no learning)
 //   nearest      the label of the exemplar's nearest point in the normalised 3D frame
 //   nearest-box  the same after scaling each shape's box of evaluated points to the unit cube per axis
@@ -19,11 +21,11 @@
 
 namespace auvnet::eval {
 
-enum class Method { learned, learned_uv, prior, nearest, nearest_box };
+enum class Method { learned, learned_uv, learned_box, prior, nearest, nearest_box };
 // The one list of methods: every table, JSON list and image follows its order.
-inline constexpr Method kMethods[] = {Method::learned, Method::learned_uv, Method::prior, Method::nearest,
-                                      Method::nearest_box};
-std::string method_name(Method method);  // "learned", "learned-uv", "prior", "nearest", "nearest-box"
+inline constexpr Method kMethods[] = {Method::learned, Method::learned_uv, Method::learned_box, Method::prior,
+                                      Method::nearest, Method::nearest_box};
+std::string method_name(Method method);  // "learned", "learned-uv", "learned-box", "prior", "nearest", "nearest-box"
 
 // An exemplar made ready for every method: its labels in the learned and in the prior chart images.
 struct ExemplarLabels {

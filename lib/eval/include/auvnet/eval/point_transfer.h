@@ -21,15 +21,22 @@ Eigen::MatrixXd unit_box(const Eigen::MatrixXd& points);
 Eigen::VectorXi nearest_labels(const Eigen::MatrixXd& from_points, const Eigen::VectorXi& from_labels,
                                const Eigen::MatrixXd& to_points);
 
-// For each `to` point, the label of the nearest labelled `from` point in texture coordinates among
-// the `from` points of the same chart; a `to` point whose chart holds no labelled `from` point
-// takes the label of the nearest one over all charts.
-//   from_chart #F chart (>= 0), from_tex #F by 2, from_labels #F (-1: unlabelled, never carried)
-//   to_chart   #T chart (>= 0), to_tex   #T by 2
+// For each `to` point, the label of the nearest labelled `from` point among the `from` points of
+// the same chart, in texture coordinates (2 columns) or in texture coordinates and a 3D position
+// (5 columns, texture_and_box); a `to` point whose chart holds no labelled `from` point takes the
+// label of the nearest one over all charts.
+//   from_chart #F chart (>= 0), from_coords #F by 2 or 5, from_labels #F (-1: unlabelled, never carried)
+//   to_chart   #T chart (>= 0), to_coords   #T by the same columns
 // Returns #T labels; all -1 when no `from` point is labelled. Throws EvalError on mismatched sizes
 // or a negative chart.
-Eigen::VectorXi chart_nearest_labels(const Eigen::VectorXi& from_chart, const Eigen::MatrixXd& from_tex,
+Eigen::VectorXi chart_nearest_labels(const Eigen::VectorXi& from_chart, const Eigen::MatrixXd& from_coords,
                                      const Eigen::VectorXi& from_labels, const Eigen::VectorXi& to_chart,
-                                     const Eigen::MatrixXd& to_tex);
+                                     const Eigen::MatrixXd& to_coords);
+
+// Each point's texture coordinates beside its position in its shape's unit box (unit_box): the
+// coordinates of `learned-box`, where the aligned map and the 3D frame each break the other's ties.
+// Both parts span about [0, 1], so neither outweighs the other.
+//   tex #P by 2, points #P by 3. Returns #P by 5.
+Eigen::MatrixXd texture_and_box(const Eigen::MatrixXd& tex, const Eigen::MatrixXd& points);
 
 }  // namespace auvnet::eval
