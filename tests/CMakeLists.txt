@@ -10,6 +10,7 @@ add_executable(learn_tests
   learn/align2d_trainer_test.cpp
   learn/batch_test.cpp
   learn/chart_usage_test.cpp
+  learn/data_parallel_test.cpp
   learn/fast_path_test.cpp
   learn/losses_test.cpp
   learn/model_test.cpp
@@ -19,6 +20,12 @@ add_executable(learn_tests
 )
 target_include_directories(learn_tests PRIVATE learn)
 target_link_libraries(learn_tests PRIVATE auvnet::learn GTest::gtest GTest::gtest_main)
+# One rank of the data-parallel test, which starts two of them as real processes.
+add_executable(data_parallel_rank learn/data_parallel_rank.cpp learn/synthetic_shapes.cpp)
+target_include_directories(data_parallel_rank PRIVATE learn)
+target_link_libraries(data_parallel_rank PRIVATE auvnet::learn)
+add_dependencies(learn_tests data_parallel_rank)
+target_compile_definitions(learn_tests PRIVATE AUVNET_DATA_PARALLEL_RANK="$<TARGET_FILE:data_parallel_rank>")
 gtest_discover_tests(learn_tests DISCOVERY_TIMEOUT 120)
 
 if(AUVNET_LEARN_ONLY)

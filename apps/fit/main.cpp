@@ -29,6 +29,7 @@ std::string epoch_line(const learn::EpochReport& r, int epochs) {
   std::snprintf(line, sizeof line,
                 "epoch %4d/%d  stage %d  color %.5f  normal %.5f  xyz %.5f  smooth %.6f  prior %.5f  fold %.4f  total %.5f  %.1f s",
                 r.epoch + 1, epochs, r.stage + 1, r.color, r.normal, r.xyz, r.smooth, r.prior, r.fold, r.total, r.seconds);
+  if (r.sync_seconds > 0) return line + ("  (all-reduce " + std::to_string(static_cast<int>(100 * r.sync_seconds / r.seconds + 0.5)) + " %)");
   return line;
 }
 
@@ -49,12 +50,35 @@ int main(int argc, char** argv) {
   app.add_option("--device", device, "cpu, cuda or cuda:N")->capture_default_str();
   app.add_option("--seed", options.seed, "Seed of the initial weights and of every random choice")->capture_default_str();
   app.add_flag("--resume", options.resume, "Continue the run in --out where it stopped");
+  app.add_option("--shapes-per-step", options.shapes_per_step,
+                 "Shapes whose mean gradient makes one Adam step (per rank; the paper: 1)")
+      ->capture_default_str()->check(positive);
+  // Data-parallel training: torchrun's environment (MASTER_ADDR, MASTER_PORT, WORLD_SIZE, RANK),
+  // or these flags for schedulers that pass flags; the flags win.
+  int world_size = 0, rank = -1;
+  std::string master;
+  app.add_option("--world-size", world_size, "Processes training together (data-parallel; default: WORLD_SIZE or 1)")
+      ->check(positive);
+  app.add_option("--rank", rank, "This process's rank, 0 to world size - 1 (default: RANK)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--master", master, "host:port of rank 0 (default: MASTER_ADDR:MASTER_PORT)");
   CLI11_PARSE(app, argc, argv);
 
   auvnet::apps::messages_to_stderr();
   return auvnet::apps::run_reporting_errors([&] {
     if (!options.resume && (options.dataset.empty() || options.preset.empty())) {
       throw learn::LearnError("a new run needs --dataset and --preset (or --resume an existing one)");
+    }
+    options.group = learn::process_group_from_environment();
+    if (world_size > 0 || rank >= 0 || !master.empty()) {
+      if (!options.group) options.group = learn::ProcessGroupOptions{};
+      if (world_size > 0) options.group->world_size = world_size;
+      if (rank >= 0) options.group->rank = rank;
+      if (!master.empty()) learn::parse_master(master, *options.group);
+      if (options.group->rank >= options.group->world_size) {
+        throw learn::LearnError("--rank " + std::to_string(options.group->rank) + " is not below the world size " +
+                                std::to_string(options.group->world_size));
+      }
     }
     torch::set_num_threads(threads);  // Debian's LibTorch starts with one thread
     options.device = auvnet::apps::parse_device(device);

@@ -7,6 +7,7 @@ add_library(auvnet_learn SHARED
   src/batch.cpp
   src/chart_usage.cpp
   src/cpu_allocator.cpp
+  src/data_parallel.cpp
   src/encoder.cpp
   src/linear.cpp
   src/losses.cpp

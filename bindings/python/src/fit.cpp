@@ -30,7 +30,7 @@ py::dict epoch_dict(const learn::EpochReport& r) {
   return py::dict("epoch"_a = r.epoch, "stage"_a = r.stage + 1, "color"_a = r.color, "normal"_a = r.normal,
                   "xyz"_a = r.xyz, "smooth"_a = r.smooth, "prior"_a = r.prior, "fold"_a = r.fold, "total"_a = r.total,
                   "weights"_a = std::vector<double>{w.color, w.normal, w.xyz, w.smooth, w.prior, w.fold},
-                  "seconds"_a = r.seconds);
+                  "seconds"_a = r.seconds, "sync_seconds"_a = r.sync_seconds);
 }
 
 std::string fit(const std::optional<fs::path>& dataset, const std::optional<std::string>& preset, const fs::path& out,

@@ -55,10 +55,11 @@ std::string describe_terms(const LossTerms& t, const torch::Tensor& total) {
 }  // namespace
 
 Trainer::Trainer(const ModelOptions& model, const TrainingOptions& options, Schedule schedule,
-                 std::vector<TrainingShape> shapes, torch::Device device)
-    : options_(options), schedule_(std::move(schedule)), device_(device) {
+                 std::vector<TrainingShape> shapes, torch::Device device, std::shared_ptr<DataParallel> parallel)
+    : options_(options), schedule_(std::move(schedule)), device_(device), parallel_(std::move(parallel)) {
   schedule_.validate();
   if (shapes.empty()) throw LearnError("no shapes to train on");
+  if (options.shapes_per_step < 1) throw LearnError("shapes per step must be at least 1");
   AutocastGuard::check(options.precision, device);
   for (const TrainingShape& s : shapes) shapes_.push_back(s.to(device));
   torch::manual_seed(options.seed);
@@ -74,13 +75,26 @@ Trainer::Trainer(const ModelOptions& model, const TrainingOptions& options, Sche
     if (p.requires_grad()) trained.push_back(p);
   }
   optimizer_ = std::make_unique<torch::optim::Adam>(trained, torch::optim::AdamOptions(options.learning_rate));
+  if (parallel_) parallel_->broadcast_from_first(model_->parameters());
 }
 
-LossTerms Trainer::step(const TrainingShape& shape, const LossWeights& schedule_weights, std::uint64_t seed) {
-  const LossWeights weights = weights_for(shape, schedule_weights);
+int Trainer::shapes_per_update() const { return options_.shapes_per_step * (parallel_ ? parallel_->world_size() : 1); }
+
+int Trainer::steps_per_epoch() const {
+  const int group = shapes_per_update();
+  return (static_cast<int>(shapes_.size()) + group - 1) / group;
+}
+
+std::vector<torch::Tensor> Trainer::trained_parameters() const {
+  std::vector<torch::Tensor> trained;
+  for (const auto& group : optimizer_->param_groups()) trained.insert(trained.end(), group.params().begin(), group.params().end());
+  return trained;
+}
+
+std::pair<LossTerms, torch::Tensor> Trainer::accumulate(const TrainingShape& shape, const LossWeights& weights,
+                                                        std::uint64_t seed, double scale) {
   const Batch batch = sample_batch(shape, options_.batch, seed);
   const BatchTargets truth = BatchTargets::gather(shape, batch);
-  optimizer_->zero_grad();
   AuvNetOutput out;
   {
     const AutocastGuard reduced(options_.precision, device_);
@@ -90,16 +104,66 @@ LossTerms Trainer::step(const TrainingShape& shape, const LossWeights& schedule_
   if (options_.precision != Precision::fp32) out = in_fp32(out);
   LossTerms terms = compute_losses(out, truth, batch, weights.prior > 0);
   const torch::Tensor total = terms.total(weights);
-  // Checked before the weights change: a NaN step would spoil every later one and the next
-  // checkpoint, while stopping here leaves the model (and the last checkpoint) as they were.
-  if (!std::isfinite(total.item<double>())) {
-    throw LearnError("epoch " + std::to_string(epoch_ + 1) + ", step " + std::to_string(step_ + 1) + ", shape '" +
-                     shape.name + "': the loss is not a finite number (" + describe_terms(terms, total) +
-                     "); training stopped before this step changed the weights");
-  }
-  total.backward();
+  // A NaN gradient would spoil every later step and the next checkpoint: left out, and the
+  // caller stops before the weights change (the model and the last checkpoint stay as they were).
+  if (std::isfinite(total.item<double>())) (scale == 1 ? total : total * scale).backward();
+  return {terms, total};
+}
+
+std::string Trainer::not_finite(const TrainingShape& shape, const LossTerms& terms, const torch::Tensor& total) const {
+  return "epoch " + std::to_string(epoch_ + 1) + ", step " + std::to_string(step_ + 1) + ", shape '" + shape.name +
+         "': the loss is not a finite number (" + describe_terms(terms, total) +
+         "); training stopped before this step changed the weights";
+}
+
+LossTerms Trainer::step(const TrainingShape& shape, const LossWeights& schedule_weights, std::uint64_t seed) {
+  optimizer_->zero_grad();
+  const auto [terms, total] = accumulate(shape, weights_for(shape, schedule_weights), seed, 1.0);
+  if (!std::isfinite(total.item<double>())) throw LearnError(not_finite(shape, terms, total));
   optimizer_->step();
   return terms;
+}
+
+void Trainer::group_step(const std::vector<size_t>& order, int begin, int end, const LossWeights& weights) {
+  optimizer_->zero_grad();
+  const double scale = 1.0 / (end - begin);  // the mean gradient over the step's shapes
+  // This step's terms summed over this rank's shapes, then the count of shapes whose loss was not finite.
+  torch::Tensor step_sums = torch::zeros({8}, torch::kFloat64);
+  std::string failure;
+  const int mine = begin + (parallel_ ? parallel_->rank() : 0) * options_.shapes_per_step;
+  for (int p = mine; p < std::min(mine + options_.shapes_per_step, end); ++p) {
+    const TrainingShape& shape = shapes_[order[static_cast<size_t>(p)]];
+    const LossWeights shape_weights = weights_for(shape, weights);
+    const auto [t, total] = accumulate(shape, shape_weights, step_seed(options_.seed, epoch_, p), scale);
+    if (!std::isfinite(total.item<double>())) {
+      failure = not_finite(shape, t, total);
+      step_sums[7] += 1;
+      continue;
+    }
+    step_sums.slice(0, 0, 7) += torch::stack({t.color, t.normal, t.xyz, t.smooth, t.prior, t.fold, total})
+                                    .detach()
+                                    .to(torch::kCPU, torch::kFloat64);
+  }
+  if (parallel_) {
+    // Every rank sends every trained parameter's gradient, zeros where its shapes gave none.
+    std::vector<torch::Tensor> summed;
+    for (torch::Tensor& p : trained_parameters()) {
+      if (!p.grad().defined()) p.mutable_grad() = torch::zeros_like(p);
+      summed.push_back(p.grad());
+    }
+    summed.push_back(step_sums);
+    const Stopwatch sync;
+    parallel_->sum(summed);
+    sync_seconds_ += sync.elapsed();
+  }
+  if (step_sums[7].item<double>() > 0) {
+    throw LearnError(!failure.empty() ? failure
+                                      : "rank " + std::to_string(parallel_->rank()) + ": another rank's loss at epoch " +
+                                            std::to_string(epoch_ + 1) + ", step " + std::to_string(step_ + 1) +
+                                            " is not a finite number; training stopped before this step changed the weights");
+  }
+  optimizer_->step();
+  sums_.slice(0, 0, 7) += step_sums.slice(0, 0, 7);
 }
 
 std::vector<size_t> Trainer::shape_order(int epoch) const {
@@ -111,7 +175,7 @@ std::vector<size_t> Trainer::shape_order(int epoch) const {
 }
 
 EpochReport Trainer::finish_epoch() {
-  const auto steps = static_cast<double>(shapes_.size());
+  const auto steps = static_cast<double>(shapes_.size());  // the sums are over every shape of the epoch
   const auto s = sums_.accessor<double, 1>();
   EpochReport report;
   report.epoch = epoch_;
@@ -120,27 +184,26 @@ EpochReport Trainer::finish_epoch() {
   report.color = s[0] / steps, report.normal = s[1] / steps, report.xyz = s[2] / steps;
   report.smooth = s[3] / steps, report.prior = s[4] / steps, report.fold = s[5] / steps, report.total = s[6] / steps;
   report.seconds = s[7];
+  report.sync_seconds = sync_seconds_;
   sums_.zero_();
+  sync_seconds_ = 0;
   ++epoch_;
   step_ = 0;
   return report;
 }
 
 bool Trainer::train(const TrainCallbacks& callbacks) {
-  const int steps = static_cast<int>(shapes_.size());
+  const int steps = steps_per_epoch(), group = shapes_per_update(), shapes = static_cast<int>(shapes_.size());
   while (!finished()) {
     const LossWeights weights = schedule_.weights_at(epoch_);
     const std::vector<size_t> order = shape_order(epoch_);
     while (step_ < steps) {
-      if (callbacks.should_stop && callbacks.should_stop()) return false;
+      bool stop = callbacks.should_stop && callbacks.should_stop();
+      if (parallel_) stop = parallel_->any(stop);  // all ranks stop at the same step
+      if (stop) return false;
       const Stopwatch clock;
-      const TrainingShape& shape = shapes_[order[static_cast<size_t>(step_)]];
-      const LossTerms t = step(shape, weights, step_seed(options_.seed, epoch_, step_));
-      const double seconds = clock.elapsed();
-      const torch::Tensor values =
-          torch::stack({t.color, t.normal, t.xyz, t.smooth, t.prior, t.fold, t.total(weights_for(shape, weights))});
-      sums_.slice(0, 0, 7) += values.detach().to(torch::kCPU, torch::kFloat64);
-      sums_[7] += seconds;
+      group_step(order, step_ * group, std::min((step_ + 1) * group, shapes), weights);
+      sums_[7] += clock.elapsed();
       ++step_;
       if (callbacks.on_step) callbacks.on_step(step_, steps);
     }
@@ -163,6 +226,7 @@ void Trainer::save(const fs::path& file, const std::map<std::string, std::string
   archive.write("sums", sums_);
   archive.write("shapes", c10::IValue(joined_names(shapes_)));
   archive.write("seed", c10::IValue(static_cast<int64_t>(options_.seed)));
+  archive.write("shapes_per_update", c10::IValue(static_cast<int64_t>(shapes_per_update())));
   // Into memory first: LibTorch's file writer reports a full disk from its destructor, which
   // ends the process. Then beside the target, checked, and renamed: a crash or a full disk
   // mid-write never leaves a broken checkpoint (or a temporary one) behind.
@@ -207,8 +271,17 @@ std::map<std::string, std::string> Trainer::load(const fs::path& file) {
     throw LearnError(file.string() + ": the checkpoint was made with seed " + std::to_string(seed.toInt()) +
                      ", not " + std::to_string(options_.seed));
   }
+  c10::IValue saved_group(static_cast<int64_t>(1));  // checkpoints from before data parallelism: one shape a step
+  archive.try_read("shapes_per_update", saved_group);
+  if (step.toInt() != 0 && saved_group.toInt() != shapes_per_update()) {
+    throw LearnError(file.string() + ": the checkpoint stopped inside an epoch with " +
+                     std::to_string(saved_group.toInt()) + " shapes per step (ranks times --shapes-per-step), and " +
+                     "this fit has " + std::to_string(shapes_per_update()) + ": resume it with the same, or resume " +
+                     "from a checkpoint written at the end of an epoch");
+  }
   model_->load(model_archive);
   optimizer_->load(optimizer_archive);
+  if (parallel_) parallel_->broadcast_from_first(model_->parameters());
   torch::Tensor sums;
   archive.read("sums", sums);
   sums_ = sums.to(torch::kCPU, torch::kFloat64);

@@ -24,12 +24,14 @@ fs::path preset_copy(const fs::path& run) { return run / "preset.toml"; }
 
 namespace {
 
-RunSettings start_run(const FitOptions& o, const LearnPreset& preset) {
-  if (fs::exists(checkpoint_file(o.run))) {
+// A new run's settings; `write`: also its files (rank 0, or a fit alone).
+RunSettings start_run(const FitOptions& o, const LearnPreset& preset, bool write) {
+  if (write && fs::exists(checkpoint_file(o.run))) {
     throw LearnError(o.run.string() + ": already holds a run; continue it with --resume or choose another --out");
   }
   if (o.dataset.empty()) throw LearnError("a new run needs a dataset");
   const RunSettings s{fs::absolute(o.dataset).lexically_normal(), preset.name, o.epochs_scale, o.seed};
+  if (!write) return s;
   fs::create_directories(o.run);
   write_text(preset_copy(o.run), preset.text);
   const json settings = {{"format", "auvnet-run"}, {"version", 1}, {"dataset", s.dataset.string()},
@@ -65,13 +67,22 @@ void remove_stale_files(const fs::path& run) {
 
 }  // namespace
 
-FitResult fit(const FitOptions& o, const FitCallbacks& callbacks) {
+FitResult fit(const FitOptions& o, const FitCallbacks& caller) {
+  // Joined first, so a rank that cannot reach the others fails before loading anything.
+  std::shared_ptr<DataParallel> parallel;
+  if (o.group && o.group->world_size > 1) parallel = std::make_shared<DataParallel>(*o.group);
+  const bool writer = !parallel || parallel->rank() == 0;
+  FitCallbacks callbacks = caller;
+  if (!writer) callbacks.message = nullptr, callbacks.on_step = nullptr, callbacks.on_epoch = nullptr;
   auto say = [&](const std::string& text) {
     if (callbacks.message) callbacks.message(text);
   };
   if (o.resume && !fs::is_directory(o.run)) throw LearnError(o.run.string() + ": no run folder to resume");
-  const RunLock lock(o.run);  // held until the fit returns or throws
-  remove_stale_files(o.run);
+  std::optional<RunLock> lock;  // held by the writer until the fit returns or throws
+  if (writer) {
+    lock.emplace(o.run);
+    remove_stale_files(o.run);
+  }
   LearnPreset preset;
   RunSettings settings;
   if (o.resume) {
@@ -83,13 +94,14 @@ FitResult fit(const FitOptions& o, const FitCallbacks& callbacks) {
     }
   } else {
     preset = load_learn_preset(o.preset);
-    settings = start_run(o, preset);
+    settings = start_run(o, preset, writer);
   }
   say("loading " + settings.dataset.string());
   std::vector<TrainingShape> shapes = load_training_set(settings.dataset);
   check_training_set(shapes, preset.model, settings.dataset);
   TrainingOptions training = preset.training;
   training.seed = settings.seed;
+  training.shapes_per_step = o.shapes_per_step;
   const Schedule scaled = preset.schedule.scaled(settings.epochs_scale);
   const Schedule schedule = scaled.with_min_prior_steps(training.min_prior_steps, static_cast<int>(shapes.size()));
   for (size_t s = 0; s < schedule.stages.size(); ++s) {
@@ -99,15 +111,18 @@ FitResult fit(const FitOptions& o, const FitCallbacks& callbacks) {
         std::to_string(scaled.stages[s].prior_epochs) + ": at least " + std::to_string(training.min_prior_steps) +
         " steps (min_prior_steps) to split the charts");
   }
-  Trainer trainer(preset.model, training, schedule, std::move(shapes), o.device);
+  Trainer trainer(preset.model, training, schedule, std::move(shapes), o.device, parallel);
   const fs::path log = o.run / "losses.jsonl";
   if (o.resume) {
     trainer.load(checkpoint_file(o.run));
-    trim_log(log, trainer.epoch(), say);
+    if (writer) trim_log(log, trainer.epoch(), say);
     say("resuming at epoch " + std::to_string(trainer.epoch() + 1) + ", step " + std::to_string(trainer.step_in_epoch()));
   }
   say(std::to_string(trainer.shapes().size()) + " shapes, " + std::to_string(trainer.schedule().total_epochs()) +
-      " epochs, preset " + preset.name + ", " + precision_name(training.precision));
+      " epochs, preset " + preset.name + ", " + precision_name(training.precision) +
+      (trainer.shapes_per_update() > 1 ? ", " + std::to_string(trainer.shapes_per_update()) + " shapes per step" +
+                                             (parallel ? " over " + std::to_string(parallel->world_size()) + " ranks" : "")
+                                       : ""));
   const size_t shown = std::min<size_t>(static_cast<size_t>(std::max(0, o.preview_shapes)), trainer.shapes().size());
   return train_run(trainer, preset, o.run, {trainer.shapes().begin(), trainer.shapes().begin() + shown}, callbacks);
 }

@@ -18,7 +18,7 @@ void append_log(const fs::path& log, const EpochReport& r) {
       {"epoch", r.epoch}, {"stage", r.stage + 1}, {"color", r.color}, {"normal", r.normal}, {"xyz", r.xyz},
       {"smooth", r.smooth}, {"prior", r.prior}, {"fold", r.fold}, {"total", r.total},
       {"weights", {r.weights.color, r.weights.normal, r.weights.xyz, r.weights.smooth, r.weights.prior, r.weights.fold}},
-      {"seconds", r.seconds}};
+      {"seconds", r.seconds}, {"sync_seconds", r.sync_seconds}};
   std::ofstream out(log, std::ios::app);
   out << line.dump() << "\n" << std::flush;
   // A full disk or a log that cannot be opened stops the fit: a run whose log misses epochs
@@ -42,15 +42,20 @@ void report_charts(Trainer& trainer, int stage, const std::function<void(const s
 FitResult train_run(Trainer& trainer, const LearnPreset& preset, const fs::path& run,
                     const std::vector<TrainingShape>& shown, const FitCallbacks& callbacks) {
   const int epochs = trainer.schedule().total_epochs();
-  auto checkpoint = [&] { trainer.save(checkpoint_file(run), {{"preset", preset.text}, {"preset_name", preset.name}}); };
+  // In a data-parallel fit rank 0 alone writes (every rank holds the same parameters).
+  auto checkpoint = [&] {
+    if (trainer.writes_files()) trainer.save(checkpoint_file(run), {{"preset", preset.text}, {"preset_name", preset.name}});
+  };
   TrainCallbacks loop;
   loop.should_stop = callbacks.should_stop;
   loop.on_step = [&](int step, int steps) {
     if (callbacks.on_step) callbacks.on_step(trainer.epoch(), epochs, step, steps);
   };
   loop.on_epoch = [&](const EpochReport& report) {
-    append_log(run / "losses.jsonl", report);
-    if (!shown.empty()) write_previews(trainer.model(), shown, run / "previews", report.epoch + 1);
+    if (trainer.writes_files()) {
+      append_log(run / "losses.jsonl", report);
+      if (!shown.empty()) write_previews(trainer.model(), shown, run / "previews", report.epoch + 1);
+    }
     if ((report.epoch + 1) % trainer.options().checkpoint_every == 0) checkpoint();
     if (callbacks.on_epoch) callbacks.on_epoch(report);
     if (trainer.schedule().ends_stage(report.epoch) && callbacks.message) report_charts(trainer, report.stage, callbacks.message);

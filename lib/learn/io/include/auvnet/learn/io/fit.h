@@ -9,9 +9,11 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <string>
 #include <torch/torch.h>
 
+#include "auvnet/learn/data_parallel.h"
 #include "auvnet/learn/trainer.h"
 
 namespace auvnet::learn {
@@ -25,6 +27,11 @@ struct FitOptions {
   bool resume = false;
   torch::Device device = torch::kCPU;
   int preview_shapes = 4;         // the first shapes of the dataset, shown in every preview
+  int shapes_per_step = 1;        // TrainingOptions::shapes_per_step, per rank
+  // One rank of a data-parallel fit (world_size > 1): every rank runs fit() with the same options;
+  // rank 0 alone writes the run folder (which the others read on resume, so it must be on a file
+  // system they all see), the others print nothing but errors.
+  std::optional<ProcessGroupOptions> group;
 };
 
 struct FitCallbacks {
@@ -36,7 +43,7 @@ struct FitCallbacks {
 
 enum class FitResult { finished, stopped };
 
-// Trains (or, with resume, continues) a run. Stopping writes a checkpoint first. Throws
+// Trains (or, with resume, continues) a run. Stopping (on any rank) writes a checkpoint first. Throws
 // LearnError for a bad dataset, preset or run folder (e.g. a new run into a folder that holds
 // one), naming it; nothing already written is damaged.
 FitResult fit(const FitOptions& options, const FitCallbacks& callbacks);
