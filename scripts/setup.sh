@@ -18,6 +18,9 @@ PACKAGES=(
   # is several times faster than the reference BLAS that is chosen otherwise. The MLPs' fp32
   # layers call oneDNN (libdnnl-dev: the headers of the oneDNN LibTorch loads).
   libtorch-dev libopenblas0-openmp libdnnl-dev
+  # data-parallel auv-fit (lib/learn/data_parallel.h): c10d's Gloo process group is in LibTorch,
+  # but its header includes Gloo's, which libtorch-dev does not pull in
+  libgloo-dev
   # tests: GoogleTest, and h5py to check that the reference PyTorch code can read our files
   libgtest-dev python3-h5py python3-numpy
   # the Python package (bindings/python): pybind11 and the headers of Debian's python3
