@@ -49,3 +49,26 @@ TEST(Fit, WritesARunAndResumesIt) {
   resume.preset = "shapenet-cars";  // not the preset the run was made with
   EXPECT_THROW(learn::fit(resume, {}), learn::LearnError);
 }
+
+TEST(Fit, ThePriorsMinimumCountsStepsSoSeveralShapesAStepLengthenItInEpochs) {
+  auvnet::test::ScratchDir dir;
+  learn::FitOptions options = auvnet::test::write_tiny_run_inputs(dir);
+  std::string preset = auvnet::test::kTinyPreset;
+  preset.replace(preset.find("weights = { color = 1, normal = 0.1, xyz = 10"), 0, "prior_epochs = 1\n");
+  preset.replace(preset.find("checkpoint_every = 1"), 0, "min_prior_steps = 4\n");
+  auvnet::test::write_file(dir / "steps.toml", preset);
+  options.preset = (dir / "steps.toml").string();
+  for (const int shapes_per_step : {1, 2}) {
+    options.run = dir / ("run-" + std::to_string(shapes_per_step));
+    options.shapes_per_step = shapes_per_step;
+    std::string said;
+    learn::FitCallbacks callbacks;
+    callbacks.message = [&](const std::string& line) { said += line + "\n"; };
+    ASSERT_EQ(learn::fit(options, callbacks), learn::FitResult::finished);
+    // Two shapes: 4 steps are 2 epochs at one shape a step, 4 at two (one step an epoch).
+    const int prior_epochs = shapes_per_step == 1 ? 2 : 4;
+    EXPECT_NE(said.find("the prior runs " + std::to_string(prior_epochs) + " epochs instead of 1"), std::string::npos)
+        << said;
+    EXPECT_EQ(lines(options.run / "losses.jsonl"), prior_epochs + 1);
+  }
+}

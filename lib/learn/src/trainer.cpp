@@ -81,8 +81,7 @@ Trainer::Trainer(const ModelOptions& model, const TrainingOptions& options, Sche
 int Trainer::shapes_per_update() const { return options_.shapes_per_step * (parallel_ ? parallel_->world_size() : 1); }
 
 int Trainer::steps_per_epoch() const {
-  const int group = shapes_per_update();
-  return (static_cast<int>(shapes_.size()) + group - 1) / group;
+  return learn::steps_per_epoch(static_cast<int>(shapes_.size()), shapes_per_update());
 }
 
 std::vector<torch::Tensor> Trainer::trained_parameters() const {

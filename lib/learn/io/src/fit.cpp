@@ -103,7 +103,10 @@ FitResult fit(const FitOptions& o, const FitCallbacks& caller) {
   training.seed = settings.seed;
   training.shapes_per_step = o.shapes_per_step;
   const Schedule scaled = preset.schedule.scaled(settings.epochs_scale);
-  const Schedule schedule = scaled.with_min_prior_steps(training.min_prior_steps, static_cast<int>(shapes.size()));
+  // Steps, not epochs, split the charts: with several shapes a step (ranks, shapes_per_step) an epoch has fewer.
+  const int shapes_per_update = o.shapes_per_step * (parallel ? parallel->world_size() : 1);
+  const Schedule schedule = scaled.with_min_prior_steps(
+      training.min_prior_steps, steps_per_epoch(static_cast<int>(shapes.size()), shapes_per_update));
   for (size_t s = 0; s < schedule.stages.size(); ++s) {
     if (schedule.stages[s].prior_epochs == scaled.stages[s].prior_epochs) continue;
     say(std::string(s == 0 ? "the prior" : "stage " + std::to_string(s + 1) + "'s prior") + " runs " +

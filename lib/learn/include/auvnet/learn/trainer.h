@@ -53,6 +53,9 @@ struct TrainCallbacks {
   std::function<bool()> should_stop;                    // asked between steps
 };
 
+// Adam steps in an epoch of `shapes` shapes at `shapes_per_update` a step (the last may have fewer).
+inline int steps_per_epoch(int shapes, int shapes_per_update) { return (shapes + shapes_per_update - 1) / shapes_per_update; }
+
 class Trainer {
  public:
   // The model's initial parameters come from options.seed; every later random choice (shape order,
