@@ -202,3 +202,17 @@ TEST(DataParallel, ACheckpointStoppedInsideAnEpochRefusesAnotherNumberOfShapesPe
   EXPECT_EQ(same->step_in_epoch(), 1);
   fs::remove_all(folder);
 }
+
+TEST(DataParallel, BucketsOfMixedTypesAndSizesComeBackIntoEachTensor) {
+  learn::ProcessGroupOptions alone;  // a group of one: the sum of each value is itself
+  alone.master_port = dp::free_port();
+  learn::DataParallel group(alone);
+  const torch::Tensor a = torch::arange(6, torch::kFloat32).reshape({3, 2}), b = torch::arange(5, torch::kFloat32) + 10,
+                      c = torch::arange(2, torch::kFloat64) + 0.5, d = torch::full({4}, 7.0f);
+  const std::vector<torch::Tensor> before{a.clone(), b.clone(), c.clone(), d.clone()};
+  group.sum({a, b, c, d}, 24);  // a alone (24 bytes), then b, then c (another type), then d
+  const std::vector<torch::Tensor> after{a, b, c, d};
+  for (size_t i = 0; i < after.size(); ++i) EXPECT_TRUE(torch::equal(after[i], before[i])) << i;
+  EXPECT_TRUE(group.any(true));
+  EXPECT_FALSE(group.any(false));
+}

@@ -120,10 +120,10 @@ void DataParallel::sum(const std::vector<torch::Tensor>& tensors, size_t bucket_
   collective(options_, "summing the gradients", [&] {
     size_t first = 0;
     while (first < tensors.size()) {
-      // The next bucket: consecutive tensors of one type, up to bucket_bytes (at least one tensor).
+      // The next bucket: consecutive tensors of one type and device, up to bucket_bytes (at least one tensor).
       size_t last = first + 1, bytes = tensors[first].nbytes();
       while (last < tensors.size() && tensors[last].scalar_type() == tensors[first].scalar_type() &&
-             bytes + tensors[last].nbytes() <= bucket_bytes) {
+             tensors[last].device() == tensors[first].device() && bytes + tensors[last].nbytes() <= bucket_bytes) {
         bytes += tensors[last++].nbytes();
       }
       std::vector<torch::Tensor> flat_parts;
