@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Data-parallel speed (issue 20, docs/results.md "Data-parallel training"): the default preset's
 # fit of a dataset, one process with 2 threads against 2 ranks with 1 thread each (on 127.0.0.1),
-# alternating in one run for ROUNDS rounds. Each fit is stopped (SIGINT, as Ctrl-C) once its log
+# alternating in one run for ROUNDS rounds. Each fit is stopped (SIGTERM, which auv-fit answers as Ctrl-C) once its log
 # holds EPOCHS epochs; prints per round each epoch's median seconds over epochs 2..EPOCHS (rank
 # 0's, which include its wait for the other), shapes per second and the all-reduce's share.
 # Usage: bench/data_parallel_cars.sh DATASET WORK [ROUNDS] [EPOCHS] [PRESET]
@@ -17,14 +17,14 @@ run_until() {
   rm -rf "$run"
   local pids=()
   for command in "$@"; do
-    eval "$command" > "$run.$((${#pids[@]})).log" 2>&1 &
+    eval "exec $command" > "$run.$((${#pids[@]})).log" 2>&1 &
     pids+=($!)
   done
   until [[ -f $run/losses.jsonl ]] && (($(wc -l < "$run/losses.jsonl") >= epochs)); do
     sleep 1
     kill -0 "${pids[0]}" 2>/dev/null || { echo "the fit into $run ended early:"; cat "$run".*.log; exit 1; }
   done
-  kill -INT "${pids[@]}"
+  kill -TERM "${pids[@]}"
   wait "${pids[@]}" || true
 }
 
