@@ -146,9 +146,19 @@ std::vector<T> File::read_array(const std::string& name, hid_t type, int rank, s
   if (static_cast<int>(dims.size()) != rank) {
     fail("dataset '" + name + "' has rank " + std::to_string(dims.size()) + ", expected " + std::to_string(rank));
   }
-  const hsize_t total = std::accumulate(dims.begin(), dims.end(), hsize_t{1}, std::multiplies<>());
-  std::vector<T> values(total);
   const Id set(H5Dopen2(id_, name.c_str(), H5P_DEFAULT), H5Dclose);
+  // A damaged header can claim any size: the element count must not overflow, and the data must
+  // fit in what the file stores for it, at most 1032 times over (deflate's largest expansion),
+  // plus room for a small dataset written with no storage yet (HDF5 returns fill values).
+  const hsize_t stored = H5Dget_storage_size(set), allowed = (stored + (hsize_t{1} << 20)) * 1032 / sizeof(T);
+  hsize_t total = 1;
+  for (const hsize_t d : dims) {
+    if (d != 0 && total > allowed / d) {
+      fail("dataset '" + name + "' claims more elements than the file stores for it (corrupt file?)");
+    }
+    total *= d;
+  }
+  std::vector<T> values(total);
   if (total > 0 && H5Dread(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) < 0) {
     fail("cannot read dataset '" + name + "' (corrupt file?)");
   }
