@@ -125,6 +125,18 @@ TEST(FuzzFindings, GlbWithInvalidJsonIsRefused) {
   EXPECT_NE(message.find(glb.string() + ": its glTF JSON is not valid"), std::string::npos) << message;
 }
 
+// 14 bytes of text named .gltf reached another of Assimp's readers, which read past its buffer.
+TEST(FuzzFindings, GltfThatIsNeitherGlbNorAJsonObjectIsRefused) {
+  const auvnet::test::ScratchDir scratch;
+  const fs::path text = write(scratch.path() / "text.gltf",
+                              auvnet::test::read_file(kRegressions / "gltf" / "not-gltf-overruns-another-assimp-reader"));
+  EXPECT_EQ(message_of<geometry::GeometryError>([&] { geometry::load_mesh(text); }),
+            text.string() + ": not glTF: neither a GLB (which starts with \"glTF\") nor glTF JSON (an object)");
+  const fs::path array = write(scratch.path() / "array.gltf", "[1, 2]");
+  EXPECT_EQ(message_of<geometry::GeometryError>([&] { geometry::load_mesh(array); }),
+            array.string() + ": not glTF: its JSON is array, not an object");
+}
+
 // obj_face_centroids let std::stol's std::invalid_argument escape on a corner that is not a number.
 TEST(FuzzFindings, ObjFaceCornerThatIsNotANumberIsAnEvalError) {
   const auvnet::test::ScratchDir scratch;

@@ -40,16 +40,20 @@ void check_gltf_json(const fs::path& gltf) {
   try {
     document = nlohmann::json::parse(text);
   } catch (const nlohmann::json::exception& e) {
-    // Bytes that are no glTF at all are left to Assimp ("no suitable reader"). JSON that Assimp's
-    // lenient parser would still take (invalid UTF-8, fuzz/regressions/gltf) escapes the checks
-    // below, so it is refused: the glTF specification requires valid UTF-8 JSON.
+    // JSON that Assimp's lenient parser would still take (invalid UTF-8, fuzz/regressions/gltf)
+    // escapes the checks below, so it is refused: the glTF specification requires valid UTF-8
+    // JSON. Bytes that are no glTF at all are refused too: Assimp would hand them to whichever of
+    // its readers claims them, and some overrun their buffers on a few bytes (fuzz/regressions/gltf).
     const size_t first = text.find_first_not_of(" \t\r\n");
     if (bytes.compare(0, 4, "glTF") == 0 || (first != std::string::npos && text[first] == '{')) {
       throw GeometryError(gltf.string() + ": its glTF JSON is not valid (" + e.what() + ")");
     }
-    return;
+    throw GeometryError(gltf.string() + ": not glTF: neither a GLB (which starts with \"glTF\") nor glTF JSON (an object)");
   }
-  if (!document.is_object() || !document.contains("images") || !document["images"].is_array()) return;
+  if (!document.is_object()) {
+    throw GeometryError(gltf.string() + ": not glTF: its JSON is " + std::string(document.type_name()) + ", not an object");
+  }
+  if (!document.contains("images") || !document["images"].is_array()) return;
   const nlohmann::json& images = document["images"];
   for (size_t i = 0; i < images.size(); ++i) {
     if (!images[i].is_object() || !images[i].contains("mimeType")) continue;

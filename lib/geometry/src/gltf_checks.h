@@ -7,9 +7,10 @@
 namespace auvnet::geometry {
 
 // Reads the glTF JSON (a .gltf file, or a .glb's JSON chunk). Throws GeometryError naming the
-// file when that JSON is not valid (Assimp's parser takes invalid UTF-8, and the check below
-// would not see what it reads) or when an image's mimeType is not a "type/subtype" string. Bytes
-// that are neither a GLB nor a JSON object are left to Assimp, which refuses them itself.
+// file when the bytes are neither a GLB nor a JSON object (Assimp would pass them to another of
+// its readers, and some overrun their buffers), when that JSON is not valid (Assimp's parser takes
+// invalid UTF-8, and the check below would not see what it reads) or when an image's mimeType is
+// not a "type/subtype" string.
 void check_gltf_json(const std::filesystem::path& gltf);
 
 }  // namespace auvnet::geometry
