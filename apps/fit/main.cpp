@@ -75,10 +75,6 @@ int main(int argc, char** argv) {
       if (world_size > 0) options.group->world_size = world_size;
       if (rank >= 0) options.group->rank = rank;
       if (!master.empty()) learn::parse_master(master, *options.group);
-      if (options.group->rank >= options.group->world_size) {
-        throw learn::LearnError("--rank " + std::to_string(options.group->rank) + " is not below the world size " +
-                                std::to_string(options.group->world_size));
-      }
     }
     torch::set_num_threads(threads);  // Debian's LibTorch starts with one thread
     options.device = auvnet::apps::parse_device(device);

@@ -72,3 +72,17 @@ TEST(Fit, ThePriorsMinimumCountsStepsSoSeveralShapesAStepLengthenItInEpochs) {
     EXPECT_EQ(lines(options.run / "losses.jsonl"), prior_epochs + 1);
   }
 }
+
+TEST(Fit, ARankOutsideItsGroupIsRefusedBeforeAnythingIsWritten) {
+  auvnet::test::ScratchDir dir;
+  learn::FitOptions options = auvnet::test::write_tiny_run_inputs(dir);
+  options.group = learn::ProcessGroupOptions{};
+  options.group->rank = 1;  // of a group of one: no connection is opened for it, and still checked
+  try {
+    learn::fit(options, {});
+    ADD_FAILURE() << "rank 1 of 1 accepted";
+  } catch (const learn::LearnError& e) {
+    EXPECT_NE(std::string(e.what()).find("rank 1 is not in a group of 1"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(options.run));
+}

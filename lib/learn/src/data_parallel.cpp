@@ -74,22 +74,25 @@ namespace {
 void collective(const ProcessGroupOptions& o, const char* what, const std::function<void()>& run) {
   try {
     run();
-  } catch (const c10::Error& e) {
+  } catch (const std::exception& e) {  // c10 errors, and Gloo's own (a closed connection), which are not
+    const auto* c10_error = dynamic_cast<const c10::Error*>(&e);
     throw LearnError("rank " + std::to_string(o.rank) + " of " + std::to_string(o.world_size) + ": " + what +
-                     " failed; another rank stopped or cannot be reached (" + e.what_without_backtrace() + ")");
-  } catch (const std::exception& e) {  // Gloo's own errors (a closed connection) are not c10 errors
-    throw LearnError("rank " + std::to_string(o.rank) + " of " + std::to_string(o.world_size) + ": " + what +
-                     " failed; another rank stopped or cannot be reached (" + e.what() + ")");
+                     " failed; another rank stopped or cannot be reached (" +
+                     (c10_error ? c10_error->what_without_backtrace() : e.what()) + ")");
   }
 }
 
 }  // namespace
 
-DataParallel::DataParallel(const ProcessGroupOptions& options) : options_(options), group_(std::make_unique<Group>()) {
+void check_process_group(const ProcessGroupOptions& options) {
   if (options.world_size < 1 || options.rank < 0 || options.rank >= options.world_size) {
     throw LearnError("rank " + std::to_string(options.rank) + " is not in a group of " +
-                     std::to_string(options.world_size));
+                     std::to_string(options.world_size) + " (ranks run from 0 to the world size - 1)");
   }
+}
+
+DataParallel::DataParallel(const ProcessGroupOptions& options) : options_(options), group_(std::make_unique<Group>()) {
+  check_process_group(options);
   const std::string master = options.master_address + ":" + std::to_string(options.master_port);
   collective(options, ("joining the group at " + master).c_str(), [&] {
     c10d::TCPStoreOptions store;

@@ -78,7 +78,7 @@ Trainer::Trainer(const ModelOptions& model, const TrainingOptions& options, Sche
   if (parallel_) parallel_->broadcast_from_first(model_->parameters());
 }
 
-int Trainer::shapes_per_update() const { return options_.shapes_per_step * (parallel_ ? parallel_->world_size() : 1); }
+int Trainer::shapes_per_update() const { return learn::shapes_per_update(options_.shapes_per_step, parallel_.get()); }
 
 int Trainer::steps_per_epoch() const {
   return learn::steps_per_epoch(static_cast<int>(shapes_.size()), shapes_per_update());

@@ -70,6 +70,7 @@ void remove_stale_files(const fs::path& run) {
 FitResult fit(const FitOptions& o, const FitCallbacks& caller) {
   // Joined first, so a rank that cannot reach the others fails before loading anything.
   std::shared_ptr<DataParallel> parallel;
+  if (o.group) check_process_group(*o.group);
   if (o.group && o.group->world_size > 1) parallel = std::make_shared<DataParallel>(*o.group);
   const bool writer = !parallel || parallel->rank() == 0;
   FitCallbacks callbacks = caller;
@@ -104,9 +105,9 @@ FitResult fit(const FitOptions& o, const FitCallbacks& caller) {
   training.shapes_per_step = o.shapes_per_step;
   const Schedule scaled = preset.schedule.scaled(settings.epochs_scale);
   // Steps, not epochs, split the charts: with several shapes a step (ranks, shapes_per_step) an epoch has fewer.
-  const int shapes_per_update = o.shapes_per_step * (parallel ? parallel->world_size() : 1);
   const Schedule schedule = scaled.with_min_prior_steps(
-      training.min_prior_steps, steps_per_epoch(static_cast<int>(shapes.size()), shapes_per_update));
+      training.min_prior_steps,
+      steps_per_epoch(static_cast<int>(shapes.size()), shapes_per_update(o.shapes_per_step, parallel.get())));
   for (size_t s = 0; s < schedule.stages.size(); ++s) {
     if (schedule.stages[s].prior_epochs == scaled.stages[s].prior_epochs) continue;
     say(std::string(s == 0 ? "the prior" : "stage " + std::to_string(s + 1) + "'s prior") + " runs " +

@@ -30,6 +30,9 @@ std::optional<ProcessGroupOptions> process_group_from_environment();
 // "host:port" (the form of auv-fit --master) into options. Throws LearnError when malformed.
 void parse_master(const std::string& text, ProcessGroupOptions& options);
 
+// Throws LearnError unless 0 <= rank < world_size (and world_size >= 1).
+void check_process_group(const ProcessGroupOptions& options);
+
 class DataParallel {
  public:
   // Joins the group: rank 0 opens the TCP store at the master's port, every rank connects to it

@@ -53,6 +53,11 @@ struct TrainCallbacks {
   std::function<bool()> should_stop;                    // asked between steps
 };
 
+// Shapes per Adam step over all ranks of `parallel` (none: one process): its world size times
+// shapes_per_step.
+inline int shapes_per_update(int shapes_per_step, const DataParallel* parallel) {
+  return shapes_per_step * (parallel ? parallel->world_size() : 1);
+}
 // Adam steps in an epoch of `shapes` shapes at `shapes_per_update` a step (the last may have fewer).
 inline int steps_per_epoch(int shapes, int shapes_per_update) { return (shapes + shapes_per_update - 1) / shapes_per_update; }
 
