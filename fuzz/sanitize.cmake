@@ -6,7 +6,12 @@ if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang" OR CMAKE_CXX_COMPILER_VERSION VERS
     "configured with -DCMAKE_C_COMPILER=clang-16 -DCMAKE_CXX_COMPILER=clang++-16; this is "
     "${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}")
 endif()
-set(AUVNET_SANITIZERS address,undefined)
+# A second tree may trade AddressSanitizer for speed (-DAUVNET_FUZZ_SANITIZERS=undefined): Assimp's
+# OBJ reader fills a fresh 16 MB buffer for every file, which ASan's allocator maps and page-faults
+# anew each time, where glibc's malloc reuses it. What that tree misses is said in fuzz/README.md.
+set(AUVNET_FUZZ_SANITIZERS address,undefined CACHE STRING
+  "sanitizers of the fuzz tree: address,undefined (the default) or undefined (throughput runs)")
+set(AUVNET_SANITIZERS ${AUVNET_FUZZ_SANITIZERS})
 # -fno-sanitize-recover: UBSan stops at the first undefined behaviour, so libFuzzer sees a crash
 # and keeps the input, instead of a message scrolling by. -UNDEBUG keeps assert() and Eigen's
 # index checks on whatever the build type; -O1 and line tables only keep the build quick while the

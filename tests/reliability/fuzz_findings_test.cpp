@@ -108,6 +108,56 @@ TEST(FuzzFindings, MtlWithATextureBeforeAnyMaterialIsRefusedNotCrashed) {
   EXPECT_NO_THROW(geometry::load_mesh(folder / "tiny.obj"));
 }
 
+// The same crash through two ways past the check, found by the UBSan-only throughput tree
+// (fuzz/README.md): the "mtllib" came after a NUL byte, which Assimp takes for a line end and the
+// check did not, and it named a missing file, for which Assimp reads the MTL of the OBJ's own name
+// (model.mtl) instead. The check now splits lines as Assimp does and reads that fallback too.
+TEST(FuzzFindings, MtlThatAssimpFallsBackToIsCheckedToo) {
+  const auvnet::test::ScratchDir scratch;
+  const std::string kept = auvnet::test::read_file(kRegressions / "obj" / "mtl-fallback-after-a-nul");
+  const size_t split = kept.find("\n#--- model.mtl\n");
+  ASSERT_NE(split, std::string::npos);
+  const fs::path folder = scratch.path();
+  const fs::path obj = write(folder / "model.obj", kept.substr(0, split + 1));
+  const fs::path mtl = write(folder / "model.mtl", kept.substr(split + std::string("\n#--- model.mtl\n").size()));
+  const std::string message = message_of<geometry::GeometryError>([&] { geometry::load_mesh(obj); });
+  EXPECT_NE(message.find(mtl.string() + ": line 2: a texture before any 'newmtl'"), std::string::npos) << message;
+  // Each way alone: a lone '\r' before the statement, and a named library that exists.
+  write(folder / "cr.obj", "v 0 0 0\rmtllib model.mtl\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+  EXPECT_NE(message_of<geometry::GeometryError>([&] { geometry::load_mesh(folder / "cr.obj"); }).find(mtl.string()),
+            std::string::npos);
+  write(folder / "model.mtl", "newmtl m0\nKd 1 0 0\n");
+  std::vector<std::string> warnings;
+  write(folder / "model.obj", "mtllib gone.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl m0\nf 1 2 3\n");
+  geometry::ImportOptions options;
+  options.warn = [&](const std::string& w) { warnings.push_back(w); };
+  const geometry::Mesh mesh = geometry::load_mesh(folder / "model.obj", options);
+  EXPECT_EQ(mesh.F.rows(), 1);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("material library 'gone.mtl' not found; its materials are read from model.mtl instead"),
+            std::string::npos)
+      << warnings[0];
+}
+
+// A material library or texture name longer than the system allows in a path component made
+// std::filesystem throw filesystem_error (ENAMETOOLONG), which escaped load_mesh as no GeometryError
+// (fuzz/regressions/obj/mtllib-name-too-long-for-the-system). Such a file is not there, as to Assimp.
+TEST(FuzzFindings, NamesTooLongForTheSystemAreMissingFiles) {
+  const auvnet::test::ScratchDir scratch;
+  const std::string too_long(300, 'a');
+  const fs::path obj = write(scratch.path() / "long.obj", "mtllib " + too_long + ".mtl\nmtllib ok.mtl\n"
+                             "v 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl m0\nf 1 2 3\n");
+  write(scratch.path() / "ok.mtl", "newmtl m0\nKd 1 0 0\nmap_Kd " + too_long + ".png\n");
+  std::vector<std::string> warnings;
+  geometry::ImportOptions options;
+  options.warn = [&](const std::string& w) { warnings.push_back(w); };
+  EXPECT_EQ(geometry::load_mesh(obj, options).F.rows(), 1);
+  ASSERT_EQ(warnings.size(), 2u);
+  EXPECT_NE(warnings[0].find("material library '" + too_long + ".mtl' not found"), std::string::npos) << warnings[0];
+  EXPECT_NE(warnings[1].find("texture '" + too_long + ".png' of material 'm0' not found"), std::string::npos)
+      << warnings[1];
+}
+
 // The OBJ check compared a cut last face with the face before it, and took std::out_of_range
 // when there was none (the file's only face cut short).
 TEST(FuzzFindings, ObjWhoseOnlyFaceIsCutShortIsRefused) {

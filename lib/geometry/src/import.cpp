@@ -54,9 +54,12 @@ fs::path resolve_texture_path(const std::string& written, const fs::path& model_
   std::string portable = written;
   std::replace(portable.begin(), portable.end(), '\\', '/');
   const fs::path as_given = fs::path(portable).is_absolute() ? fs::path(portable) : model_dir / portable;
-  if (fs::exists(as_given)) return as_given;
+  // A name the system refuses (a component over 255 bytes) is a file that is not there, as to
+  // Assimp, not an exception (fuzz/regressions/obj).
+  std::error_code refused;
+  if (fs::exists(as_given, refused)) return as_given;
   const fs::path beside = model_dir / fs::path(portable).filename();
-  return fs::exists(beside) ? beside : as_given;
+  return fs::exists(beside, refused) ? beside : as_given;
 }
 
 std::string texture_reference(const aiMaterial& material) {
@@ -100,7 +103,8 @@ Material convert_material(const aiScene& scene, const aiMaterial& source, const 
     return material;
   }
   const fs::path file = resolve_texture_path(reference, model.parent_path());
-  if (!fs::exists(file)) {
+  std::error_code refused;
+  if (!fs::exists(file, refused)) {
     warn("texture '" + reference + "' of material '" + material.name +
          "' not found; using the material colour");
     return material;

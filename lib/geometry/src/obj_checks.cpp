@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <fstream>
+#include <iterator>
 #include <optional>
 #include <sstream>
 #include <vector>
@@ -60,7 +61,10 @@ std::vector<fs::path> existing_libraries(const std::string& written, const fs::p
   auto found = [&](std::string name) -> std::optional<fs::path> {
     std::replace(name.begin(), name.end(), '\\', '/');
     for (const fs::path& candidate : {folder / name, folder / fs::path(name).filename()}) {
-      if (fs::is_regular_file(candidate)) return candidate;
+      // A name the system refuses (a component over 255 bytes) is a missing file, as to Assimp
+      // (fuzz/regressions/obj), not an exception.
+      std::error_code refused;
+      if (fs::is_regular_file(candidate, refused)) return candidate;
     }
     return std::nullopt;
   };
@@ -73,14 +77,40 @@ std::vector<fs::path> existing_libraries(const std::string& written, const fs::p
   return libraries;
 }
 
+// A text file's lines as Assimp's OBJ and MTL readers split them: at '\n', '\r', '\f' and NUL
+// (its IsLineEnd), so that a statement after a lone '\r' or a stray NUL is a line to these checks
+// as it is to Assimp (fuzz/regressions/obj: "y\0mtllib x"). Empty lines are left out; each line
+// keeps the number of the '\n'-separated line it is on, for messages.
+struct TextLines {
+  std::vector<std::pair<long, std::string>> lines;  // (line number, trimmed text)
+  bool ends_with_line_end = true;                   // false: the last line was cut off, or unterminated
+};
+
+TextLines assimp_lines(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw GeometryError(file.string() + ": cannot read");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  TextLines result;
+  long number = 1;
+  size_t begin = 0;
+  while (begin <= text.size()) {
+    const size_t end = std::min(text.find_first_of(std::string("\n\r\f\0", 4), begin), text.size());
+    std::string line = trimmed(text.substr(begin, end - begin));
+    if (!line.empty()) result.lines.emplace_back(number, std::move(line));
+    if (end == text.size()) {
+      result.ends_with_line_end = end == begin;
+      break;
+    }
+    if (text[end] == '\n') ++number;
+    begin = end + 1;
+  }
+  return result;
+}
+
 // Assimp's MTL reader gives a texture statement before the first "newmtl" to a material that does
 // not exist, and crashes (fuzz/known/obj/assimp-segv.obj-mtl: "map_d texture.png" on line 1).
 void check_mtl_text(const fs::path& mtl) {
-  std::ifstream in(mtl, std::ios::binary);
-  long number = 0;
-  for (std::string raw; std::getline(in, raw);) {
-    ++number;
-    const std::string line = trimmed(raw);
+  for (const auto& [number, line] : assimp_lines(mtl).lines) {
     if (starts_with_keyword(line, "newmtl")) return;
     const bool texture = line.rfind("map_", 0) == 0 || starts_with_keyword(line, "bump") ||
                          starts_with_keyword(line, "disp") || starts_with_keyword(line, "decal") ||
@@ -92,18 +122,32 @@ void check_mtl_text(const fs::path& mtl) {
   }
 }
 
+// The material libraries Assimp reads for an "mtllib" statement. Where none of the named files
+// exists, Assimp opens the OBJ's own path with "mtl" for its last three letters instead (model.obj:
+// model.mtl); the warning says which.
+std::vector<fs::path> libraries_read(const std::string& written, const fs::path& obj,
+                                     const std::function<void(const std::string&)>& warn) {
+  std::vector<fs::path> libraries = existing_libraries(written, obj.parent_path());
+  if (!libraries.empty() || written.empty()) return libraries;
+  const std::string path = obj.string();
+  const fs::path fallback = path.substr(0, path.size() - 3) + "mtl";
+  std::error_code refused;
+  const bool fallback_exists = fs::is_regular_file(fallback, refused);
+  if (warn) {
+    warn(obj.string() + ": material library '" + written + "' not found; " +
+         (fallback_exists ? "its materials are read from " + fallback.filename().string() + " instead"
+                          : "the mesh keeps default materials"));
+  }
+  if (fallback_exists) libraries.push_back(fallback);
+  return libraries;
+}
+
 }  // namespace
 
 void check_obj_text(const fs::path& obj, const std::function<void(const std::string&)>& warn) {
-  std::ifstream in(obj, std::ios::binary);
-  if (!in) throw GeometryError(obj.string() + ": cannot read");
-  std::string raw, last_face, previous_face;
-  long number = 0;
-  bool ends_with_newline = true, last_line_is_face = false;
-  while (std::getline(in, raw)) {
-    ++number;
-    ends_with_newline = !in.eof();
-    const std::string line = trimmed(raw);
+  const TextLines text = assimp_lines(obj);
+  std::string last_face, previous_face;
+  for (const auto& [number, line] : text.lines) {
     if (starts_with_keyword(line, "v") || starts_with_keyword(line, "vt") || starts_with_keyword(line, "vn")) {
       // Numbers have digits, signs, points and exponents; "nan", "inf" and "1.#IND" have letters.
       const auto letter = std::find_if(line.begin() + 2, line.end(), [](char c) {
@@ -117,18 +161,13 @@ void check_obj_text(const fs::path& obj, const std::function<void(const std::str
       previous_face = std::move(last_face);
       last_face = line;
     } else if (starts_with_keyword(line, "mtllib")) {
-      const std::string written = trimmed(line.substr(6));
-      const std::vector<fs::path> libraries = existing_libraries(written, obj.parent_path());
-      if (libraries.empty() && warn) {
-        warn(obj.string() + ": material library '" + written + "' not found; the mesh keeps default materials");
-      }
-      for (const fs::path& library : libraries) check_mtl_text(library);
+      for (const fs::path& library : libraries_read(trimmed(line.substr(6)), obj, warn)) check_mtl_text(library);
     }
-    if (!line.empty()) last_line_is_face = starts_with_keyword(line, "f");
   }
   // Only the very last line can be cut; a complete file may still lack its final newline.
-  if (!ends_with_newline && last_line_is_face && cut_short(last_face, previous_face)) {
-    throw GeometryError(obj.string() + ": line " + std::to_string(number) +
+  const bool last_line_is_face = !text.lines.empty() && starts_with_keyword(text.lines.back().second, "f");
+  if (!text.ends_with_line_end && last_line_is_face && cut_short(last_face, previous_face)) {
+    throw GeometryError(obj.string() + ": line " + std::to_string(text.lines.back().first) +
                         ": the file ends inside a face (cut short?): '" + last_face.substr(0, 80) + "'");
   }
 }
