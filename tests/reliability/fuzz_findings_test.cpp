@@ -139,6 +139,23 @@ TEST(FuzzFindings, MtlThatAssimpFallsBackToIsCheckedToo) {
       << warnings[0];
 }
 
+// Assimp's MTL reader sends a line to its texture reader by its first letters and matches the
+// texture keywords as prefixes, so "bumpy" before any "newmtl" crashed it as "bump" did
+// (fuzz/regressions/obj/mtl-bump-prefix-before-newmtl). Lines that are no texture to it pass.
+TEST(FuzzFindings, MtlLinesAssimpReadsAsTexturesBeforeAnyMaterialAreRefused) {
+  const auvnet::test::ScratchDir scratch;
+  const fs::path obj = write(scratch.path() / "model.obj", "mtllib model.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+  for (const std::string line : {"bumpy.png", "map_Kd t.png", "refl t.png", "disp t.png", "norm t.png", "No t.png"}) {
+    write(scratch.path() / "model.mtl", "# by hand\n" + line + "\nnewmtl m0\n");
+    const std::string message = message_of<geometry::GeometryError>([&] { geometry::load_mesh(obj); });
+    EXPECT_NE(message.find("model.mtl: line 2: a texture before any 'newmtl'"), std::string::npos) << message;
+  }
+  for (const std::string line : {"Kd 1 0 0", "illum 2", "d 0.5", "Ns 10"}) {
+    write(scratch.path() / "model.mtl", "# by hand\n" + line + "\nnewmtl m0\nmap_Kd t.png\n");
+    EXPECT_NO_THROW(geometry::load_mesh(obj)) << line;
+  }
+}
+
 // A material library or texture name longer than the system allows in a path component made
 // std::filesystem throw filesystem_error (ENAMETOOLONG), which escaped load_mesh as no GeometryError
 // (fuzz/regressions/obj/mtllib-name-too-long-for-the-system). Such a file is not there, as to Assimp.

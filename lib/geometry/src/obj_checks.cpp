@@ -108,13 +108,16 @@ TextLines assimp_lines(const fs::path& file) {
 }
 
 // Assimp's MTL reader gives a texture statement before the first "newmtl" to a material that does
-// not exist, and crashes (fuzz/known/obj/assimp-segv.obj-mtl: "map_d texture.png" on line 1).
+// not exist, and crashes (fuzz/regressions/obj/mtl-texture-before-newmtl: "map_d texture.png" on
+// line 1). It tells statements apart by their first letters: every line starting with 'm', 'b' or
+// 'r', "disp", "no" or "No" goes to its texture reader, whose keywords match as prefixes ("bumpy"
+// is "bump"; fuzz/regressions/obj/mtl-bump-prefix-before-newmtl). Before any material such a line
+// means nothing, so all of them are refused.
 void check_mtl_text(const fs::path& mtl) {
   for (const auto& [number, line] : assimp_lines(mtl).lines) {
     if (starts_with_keyword(line, "newmtl")) return;
-    const bool texture = line.rfind("map_", 0) == 0 || starts_with_keyword(line, "bump") ||
-                         starts_with_keyword(line, "disp") || starts_with_keyword(line, "decal") ||
-                         starts_with_keyword(line, "refl") || starts_with_keyword(line, "norm");
+    const bool texture = line[0] == 'm' || line[0] == 'b' || line[0] == 'r' || line.rfind("disp", 0) == 0 ||
+                         line.rfind("no", 0) == 0 || line.rfind("No", 0) == 0;
     if (texture) {
       throw GeometryError(mtl.string() + ": line " + std::to_string(number) + ": a texture before any 'newmtl' ('" +
                           line.substr(0, 80) + "'): it belongs to no material");
