@@ -101,7 +101,7 @@ TEST(FuzzFindings, MtlWithATextureBeforeAnyMaterialIsRefusedNotCrashed) {
   const fs::path mtl = write(folder / "model.mtl", kept.substr(split + std::string("\n#--- model.mtl\n").size()));
   const std::string message = message_of<geometry::GeometryError>([&] { geometry::load_mesh(obj); });
   EXPECT_NE(message.find(mtl.string() + ": line "), std::string::npos) << message;
-  EXPECT_NE(message.find("a texture before any 'newmtl'"), std::string::npos) << message;
+  EXPECT_NE(message.find("a material statement before any 'newmtl'"), std::string::npos) << message;
   // The same library with its texture under a material is read.
   write(mtl, "newmtl m0\nmap_Kd texture.png\n");
   write(folder / "tiny.obj", "mtllib model.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl m0\nf 1 2 3\n");
@@ -121,7 +121,7 @@ TEST(FuzzFindings, MtlThatAssimpFallsBackToIsCheckedToo) {
   const fs::path obj = write(folder / "model.obj", kept.substr(0, split + 1));
   const fs::path mtl = write(folder / "model.mtl", kept.substr(split + std::string("\n#--- model.mtl\n").size()));
   const std::string message = message_of<geometry::GeometryError>([&] { geometry::load_mesh(obj); });
-  EXPECT_NE(message.find(mtl.string() + ": line 2: a texture before any 'newmtl'"), std::string::npos) << message;
+  EXPECT_NE(message.find(mtl.string() + ": line 2: a material statement before any 'newmtl'"), std::string::npos) << message;
   // Each way alone: a lone '\r' before the statement, and a named library that exists.
   write(folder / "cr.obj", "v 0 0 0\rmtllib model.mtl\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
   EXPECT_NE(message_of<geometry::GeometryError>([&] { geometry::load_mesh(folder / "cr.obj"); }).find(mtl.string()),
@@ -141,14 +141,15 @@ TEST(FuzzFindings, MtlThatAssimpFallsBackToIsCheckedToo) {
 
 // Assimp's MTL reader sends a line to its texture reader by its first letters and matches the
 // texture keywords as prefixes, so "bumpy" before any "newmtl" crashed it as "bump" did
-// (fuzz/regressions/obj/mtl-bump-prefix-before-newmtl). Lines that are no texture to it pass.
+// (fuzz/regressions/obj/mtl-bump-prefix-before-newmtl), and "a..." (anisotropy) crashed it too
+// (mtl-a-line-before-newmtl). The statements it checks for a material first pass.
 TEST(FuzzFindings, MtlLinesAssimpReadsAsTexturesBeforeAnyMaterialAreRefused) {
   const auvnet::test::ScratchDir scratch;
   const fs::path obj = write(scratch.path() / "model.obj", "mtllib model.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
-  for (const std::string line : {"bumpy.png", "map_Kd t.png", "refl t.png", "disp t.png", "norm t.png", "No t.png"}) {
+  for (const std::string line : {"bumpy.png", "map_Kd t.png", "refl t.png", "disp t.png", "norm t.png", "No t.png", "aniso 1"}) {
     write(scratch.path() / "model.mtl", "# by hand\n" + line + "\nnewmtl m0\n");
     const std::string message = message_of<geometry::GeometryError>([&] { geometry::load_mesh(obj); });
-    EXPECT_NE(message.find("model.mtl: line 2: a texture before any 'newmtl'"), std::string::npos) << message;
+    EXPECT_NE(message.find("model.mtl: line 2: a material statement before any 'newmtl'"), std::string::npos) << message;
   }
   for (const std::string line : {"Kd 1 0 0", "illum 2", "d 0.5", "Ns 10"}) {
     write(scratch.path() / "model.mtl", "# by hand\n" + line + "\nnewmtl m0\nmap_Kd t.png\n");

@@ -109,18 +109,20 @@ TextLines assimp_lines(const fs::path& file) {
 
 // Assimp's MTL reader gives a texture statement before the first "newmtl" to a material that does
 // not exist, and crashes (fuzz/regressions/obj/mtl-texture-before-newmtl: "map_d texture.png" on
-// line 1). It tells statements apart by their first letters: every line starting with 'm', 'b' or
-// 'r', "disp", "no" or "No" goes to its texture reader, whose keywords match as prefixes ("bumpy"
-// is "bump"; fuzz/regressions/obj/mtl-bump-prefix-before-newmtl). Before any material such a line
-// means nothing, so all of them are refused.
+// line 1). Assimp 5.2.5 tells statements apart by their first letters: every line starting with
+// 'm', 'b' or 'r', "disp", "no" or "No" goes to its texture reader, whose keywords match as
+// prefixes ("bumpy" is "bump"; fuzz/regressions/obj/mtl-bump-prefix-before-newmtl), and one
+// starting with 'a' is read as the material's anisotropy without looking for the material
+// (mtl-a-line-before-newmtl). Before any material such a line means nothing: all are refused.
 void check_mtl_text(const fs::path& mtl) {
   for (const auto& [number, line] : assimp_lines(mtl).lines) {
     if (starts_with_keyword(line, "newmtl")) return;
-    const bool texture = line[0] == 'm' || line[0] == 'b' || line[0] == 'r' || line.rfind("disp", 0) == 0 ||
-                         line.rfind("no", 0) == 0 || line.rfind("No", 0) == 0;
-    if (texture) {
-      throw GeometryError(mtl.string() + ": line " + std::to_string(number) + ": a texture before any 'newmtl' ('" +
-                          line.substr(0, 80) + "'): it belongs to no material");
+    const bool unchecked = line[0] == 'm' || line[0] == 'b' || line[0] == 'r' || line[0] == 'a' ||
+                           line.rfind("disp", 0) == 0 || line.rfind("no", 0) == 0 || line.rfind("No", 0) == 0;
+    if (unchecked) {
+      throw GeometryError(mtl.string() + ": line " + std::to_string(number) +
+                          ": a material statement before any 'newmtl' ('" + line.substr(0, 80) +
+                          "'): it belongs to no material");
     }
   }
 }
