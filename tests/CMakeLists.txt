@@ -112,12 +112,14 @@ gtest_discover_tests(learn_io_tests DISCOVERY_TIMEOUT 120)
 # Post-processing: seams, atlas, chart textures, textured OBJ/GLB files.
 add_executable(texture_tests
   texture/atlas_grid_test.cpp
+  texture/camera_test.cpp
   texture/chart_texture_test.cpp
   texture/export_run_test.cpp
   texture/export_test.cpp
   texture/fold_free_test.cpp
   texture/new_shapes_test.cpp
   texture/render_test.cpp
+  texture/render_view_test.cpp
   texture/results_page_test.cpp
   texture/seams_test.cpp
   texture/surface_mapper_test.cpp
@@ -130,6 +132,12 @@ target_compile_definitions(texture_tests PRIVATE AUVNET_SHARED_DATA_DIR="${AUVNE
 target_link_libraries(texture_tests PRIVATE auvnet::eval auvnet::texture auvnet::learn_io auvnet::geometry opencv_core GTest::gtest
   GTest::gtest_main)
 gtest_discover_tests(texture_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} DISCOVERY_TIMEOUT 60)
+# auv-svr render as a user runs it, on two sample cars: its files and cameras, bad arguments, a
+# failing shape (some 5 s).
+add_test(NAME svr_render_cli
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/texture/svr_render_cli.sh ${PROJECT_BINARY_DIR}/apps
+          ${AUVNET_SAMPLE_DATA_DIR}/cars ${CMAKE_CURRENT_BINARY_DIR}/svr_render_cli)
+set_tests_properties(svr_render_cli PROPERTIES TIMEOUT 120)
 
 # Evaluation: IoU, label transfer (images, nearest points, every one-shot method), UV distortion and
 # overlap with known answers.

@@ -1,13 +1,16 @@
 # auvnet::texture — aligned textures from a run: charts and seams, texture images, atlas, OBJ/GLB
-# files, transfer between shapes, preview renders. Above the learner (it runs the trained model).
+# files, transfer between shapes, preview renders, training views through known cameras. Above
+# the learner (it runs the trained model).
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(nlohmann_json CONFIG REQUIRED)
 add_library(auvnet_texture SHARED
   src/aligned_shape.cpp
   src/atlas_grid.cpp
+  src/camera.cpp
   src/chart_frames.cpp
   src/chart_frames_file.cpp
   src/chart_texture.cpp
+  src/dataset_shapes.cpp
   src/export_files.cpp
   src/export_run.cpp
   src/fold_free.cpp
@@ -18,6 +21,7 @@ add_library(auvnet_texture SHARED
   src/round_trip.cpp
   src/seams.cpp
   src/surface_mapper.cpp
+  src/training_views.cpp
   src/transfer.cpp
 )
 add_library(auvnet::texture ALIAS auvnet_texture)
