@@ -4,6 +4,8 @@
 // replays the same inputs through the fuzzers themselves.)
 #include <gtest/gtest.h>
 
+#include <cstdint>
+#include <cstring>
 #include <filesystem>
 
 #include "auvnet/eval/error.h"
@@ -69,6 +71,46 @@ TEST(FuzzFindings, PlyWithDamagedHeaderLinesIsRefusedNotCrashed) {
               std::string::npos)
         << to;
   }
+}
+
+// Assimp's PLY reader indexed the vertices with whatever a face said and read a damaged ASCII
+// body into a bus error and past 2 GB (found by the UBSan-only fuzz tree); the body is now read
+// once as the header declares it (ply_checks.cpp), in ASCII and binary.
+TEST(FuzzFindings, PlyBodyThatDoesNotMatchItsHeaderIsRefused) {
+  const fs::path bus = kRegressions / "ply" / "ascii-body-word-that-is-no-number-bus-error.ply";
+  EXPECT_EQ(message_of<geometry::GeometryError>([&] { geometry::load_mesh(bus); }),
+            bus.string() + ": vertex 3 of 72: 's' is cut off or not a number");
+  const fs::path memory = kRegressions / "ply" / "face-index-outside-the-vertices-out-of-memory.ply";
+  EXPECT_EQ(message_of<geometry::GeometryError>([&] { geometry::load_mesh(memory); }),
+            memory.string() + ": face 0 of 24: vertex index 705071986 outside the 72 vertices");
+  const auvnet::test::ScratchDir scratch;
+  const std::string header = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                             "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n";
+  for (const auto& [body, problem] : {std::pair<std::string, std::string>{"0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n",
+                                                                          "face 0 of 1: vertex index 3 outside the 3"},
+                                      {"0 0 0\n1 0 0\n0 1 0\n3 0 1\n", "face 0 of 1: 'vertex_indices' is cut off"},
+                                      {"0 0 0\n1 0 0\n0 1 0\n-3 0 1 2\n", "face 0 of 1: a list of -3"},
+                                      {"0 0 0\n1 0 0\n0 one 0\n3 0 1 2\n", "vertex 2 of 3: 'y' is cut off or not"}}) {
+    const fs::path ply = write(scratch.path() / "bad.ply", header + body);
+    EXPECT_NE(message_of<geometry::GeometryError>([&] { geometry::load_mesh(ply); }).find(problem), std::string::npos)
+        << problem;
+  }
+  // The same triangle in big-endian binary is read; an index past the vertices is refused.
+  std::string binary = header;
+  binary.replace(binary.find("ascii"), 5, "binary_big_endian");
+  auto big_endian_float = [](float f) {
+    std::uint32_t bits;
+    std::memcpy(&bits, &f, 4);
+    return std::string{char(bits >> 24), char(bits >> 16), char(bits >> 8), char(bits)};
+  };
+  for (float c : {0.f, 0.f, 0.f, 1.f, 0.f, 0.f, 0.f, 1.f, 0.f}) binary += big_endian_float(c);
+  const std::string face = std::string{char(3)} + std::string("\0\0\0\0\0\0\0\1\0\0\0\2", 12);
+  EXPECT_EQ(geometry::load_mesh(write(scratch.path() / "big.ply", binary + face)).F.rows(), 1);
+  std::string past = face;
+  past.back() = char(9);
+  const fs::path ply = write(scratch.path() / "past.ply", binary + past);
+  EXPECT_NE(message_of<geometry::GeometryError>([&] { geometry::load_mesh(ply); }).find("vertex index 9 outside"),
+            std::string::npos);
 }
 
 // Assimp's glTF reader reads from address 1 for a mimeType without '/' (gltf_checks.cpp).

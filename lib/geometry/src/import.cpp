@@ -299,7 +299,7 @@ Mesh load_mesh(const fs::path& path, const ImportOptions& options) {
   std::string extension = path.extension().string();
   std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return std::tolower(c); });
   if (extension == ".obj") check_obj_text(path, options.warn);
-  if (extension == ".ply") check_ply_header(path);
+  if (extension == ".ply") check_ply(path);
   if (extension == ".gltf" || extension == ".glb") check_gltf_json(path);
   Assimp::Importer importer;
   // Drop points and lines; keep only triangles.

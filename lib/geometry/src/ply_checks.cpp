@@ -1,6 +1,13 @@
 #include "ply_checks.h"
 
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -22,32 +29,149 @@ bool is_ply_type(const std::string& type) {
   return false;
 }
 
+// Bytes of a value of a PLY type in a binary body.
+size_t size_of(const std::string& type) {
+  if (type == "char" || type == "uchar" || type == "int8" || type == "uint8") return 1;
+  if (type == "short" || type == "ushort" || type == "int16" || type == "uint16") return 2;
+  if (type == "double" || type == "float64") return 8;
+  return 4;
+}
+
+struct Property {
+  std::string count_type;  // empty for a scalar property
+  std::string type, name;
+};
+
+struct Element {
+  std::string name;
+  unsigned long long count = 0;
+  std::vector<Property> properties;
+};
+
 // "property TYPE NAME" or "property list COUNT_TYPE ITEM_TYPE NAME", nothing after.
-bool is_property_line(std::istringstream& words) {
-  std::string type, name, rest;
+bool read_property_line(std::istringstream& words, Property* property) {
+  std::string type, rest;
   if (!(words >> type)) return false;
   if (type == "list") {
-    std::string count_type, item_type;
-    if (!(words >> count_type >> item_type) || !is_ply_type(count_type) || !is_ply_type(item_type)) return false;
-  } else if (!is_ply_type(type)) {
+    if (!(words >> property->count_type >> property->type) || !is_ply_type(property->count_type) ||
+        !is_ply_type(property->type)) {
+      return false;
+    }
+  } else if (is_ply_type(type)) {
+    property->type = type;
+  } else {
     return false;
   }
-  return static_cast<bool>(words >> name) && !(words >> rest);
+  return static_cast<bool>(words >> property->name) && !(words >> rest);
+}
+
+// The values of a PLY body one at a time, in ASCII or binary (either byte order).
+class BodyValues {
+ public:
+  BodyValues(std::string bytes, bool ascii, bool big_endian)
+      : bytes_(std::move(bytes)), ascii_(ascii), big_endian_(big_endian) {}
+
+  // The next value, read as `type`; false where the file ends or (ASCII) a word is no number.
+  bool next(const std::string& type, double* value) {
+    return ascii_ ? next_word(value) : next_binary(type, value);
+  }
+
+ private:
+  bool next_word(double* value) {
+    while (at_ < bytes_.size() && std::isspace(static_cast<unsigned char>(bytes_[at_]))) ++at_;
+    const size_t begin = at_;
+    while (at_ < bytes_.size() && !std::isspace(static_cast<unsigned char>(bytes_[at_]))) ++at_;
+    if (begin == at_) return false;
+    const std::string word = bytes_.substr(begin, at_ - begin);
+    char* end = nullptr;
+    *value = std::strtod(word.c_str(), &end);
+    return end == word.c_str() + word.size();
+  }
+
+  bool next_binary(const std::string& type, double* value) {
+    const size_t size = size_of(type);
+    if (bytes_.size() - at_ < size) return false;
+    unsigned char raw[8];
+    std::memcpy(raw, bytes_.data() + at_, size);
+    at_ += size;
+    if (big_endian_) std::reverse(raw, raw + size);  // the machines this runs on are little-endian
+    auto as = [&](auto zero) {
+      std::memcpy(&zero, raw, sizeof zero);
+      return static_cast<double>(zero);
+    };
+    if (type == "float" || type == "float32") *value = as(float{});
+    else if (size == 8) *value = as(double{});
+    else if (type == "char" || type == "int8") *value = as(std::int8_t{});
+    else if (size == 1) *value = as(std::uint8_t{});
+    else if (type == "short" || type == "int16") *value = as(std::int16_t{});
+    else if (size == 2) *value = as(std::uint16_t{});
+    else if (type == "int" || type == "int32") *value = as(std::int32_t{});
+    else *value = as(std::uint32_t{});
+    return true;
+  }
+
+  std::string bytes_;
+  size_t at_ = 0;
+  bool ascii_, big_endian_;
+};
+
+std::string number(double value) {
+  std::ostringstream text;
+  text.precision(17);
+  text << value;
+  return text.str();
+}
+
+// Every element of the body read as the header declares it. Assimp's reader indexes the vertices
+// with whatever a face list says and reserves whatever a list count says: a damaged ASCII body
+// ran it into a bus error and past 2 GB (fuzz/regressions/ply).
+void check_ply_body(const fs::path& ply, std::string bytes, bool ascii, bool big_endian,
+                    const std::vector<Element>& elements) {
+  unsigned long long vertices = 0;
+  for (const Element& e : elements) {
+    if (e.name == "vertex") vertices = e.count;
+  }
+  BodyValues values(std::move(bytes), ascii, big_endian);
+  for (const Element& e : elements) {
+    for (unsigned long long i = 0; i < e.count; ++i) {
+      const auto fail = [&](const std::string& what) {
+        throw GeometryError(ply.string() + ": " + e.name + " " + std::to_string(i) + " of " +
+                            std::to_string(e.count) + ": " + what);
+      };
+      for (const Property& p : e.properties) {
+        double value = 0;
+        const auto read = [&](const std::string& type) {
+          if (!values.next(type, &value)) fail("'" + p.name + "' is cut off or not a number");
+        };
+        if (p.count_type.empty()) {
+          read(p.type);
+          continue;
+        }
+        read(p.count_type);
+        if (!(value >= 0 && value <= 1e6 && value == std::floor(value))) {
+          fail("a list of " + number(value) + " '" + p.name + "' items");
+        }
+        const bool indices = e.name == "face" && (p.name == "vertex_index" || p.name == "vertex_indices");
+        for (long k = 0, n = static_cast<long>(value); k < n; ++k) {
+          read(p.type);
+          if (indices && !(value >= 0 && value < static_cast<double>(vertices) && value == std::floor(value))) {
+            fail("vertex index " + number(value) + " outside the " + std::to_string(vertices) + " vertices");
+          }
+        }
+      }
+    }
+  }
 }
 
 }  // namespace
 
-void check_ply_header(const fs::path& ply) {
+void check_ply(const fs::path& ply) {
   std::ifstream in(ply, std::ios::binary);
   if (!in) throw GeometryError(ply.string() + ": cannot read");
   auto fail = [&](const std::string& what) { throw GeometryError(ply.string() + ": " + what); };
   std::string line;
   if (!std::getline(in, line) || line.rfind("ply", 0) != 0) fail("not a PLY file (no 'ply' line)");
-  bool ascii = false;
-  struct Element {
-    std::string name;
-    unsigned long long count = 0, properties = 0;
-  };
+  bool ascii = false, big_endian = false;
   std::vector<Element> elements;
   // A real header is a few hundred bytes; 64 KB without end_header is no header.
   // Every header line is checked against PLY's small grammar: Debian's Assimp reads past a damaged
@@ -67,25 +191,29 @@ void check_ply_header(const fs::path& ply) {
         malformed();
       }
       ascii = format == "ascii";
+      big_endian = format == "binary_big_endian";
     } else if (keyword == "element") {
       Element e;
       std::string rest;
       if (!(words >> e.name >> e.count) || (words >> rest)) malformed();
       elements.push_back(e);
     } else if (keyword == "property") {
-      if (elements.empty() || !is_property_line(words)) malformed();
-      ++elements.back().properties;
+      Property property;
+      if (elements.empty() || !read_property_line(words, &property)) malformed();
+      elements.back().properties.push_back(property);
     } else if (keyword == "end_header") {
       const auto body = static_cast<unsigned long long>(fs::file_size(ply) - static_cast<std::uintmax_t>(in.tellg()));
       unsigned long long needed = 0;
       for (const Element& e : elements) {
-        const unsigned long long each = (e.properties == 0 ? 1 : e.properties) * (ascii ? 2 : 1);
+        const unsigned long long each = (e.properties.empty() ? 1 : e.properties.size()) * (ascii ? 2 : 1);
         if (e.count > body / each || needed > body - e.count * each) {
           fail("the header declares " + std::to_string(e.count) + " " + e.name + " elements, more than its " +
                std::to_string(body) + " bytes of data can hold (a damaged or hostile header?)");
         }
         needed += e.count * each;
       }
+      check_ply_body(ply, std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()), ascii,
+                     big_endian, elements);
       return;
     } else {
       malformed();
