@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
+#include <stdexcept>
 
 #include "auvnet/eval/error.h"
 #include "auvnet/eval/part_labels.h"
@@ -30,6 +31,17 @@ const fs::path kRegressions = AUVNET_FUZZ_REGRESSIONS_DIR;
 fs::path write(const fs::path& file, const std::string& bytes, size_t skip = 0) {
   auvnet::test::write_file(file, bytes.substr(skip));
   return file;
+}
+
+// Writes a kept input of the OBJ fuzzer (the OBJ, a "#--- model.mtl" line and the MTL, as
+// fuzz/fuzz_obj.cpp splits it) into `folder` as model.obj and model.mtl; returns model.obj.
+fs::path write_kept_obj(const std::string& kept_name, const fs::path& folder) {
+  const std::string kept = auvnet::test::read_file(kRegressions / "obj" / kept_name);
+  const std::string marker = "\n#--- model.mtl\n";
+  const size_t split = kept.find(marker);
+  if (split == std::string::npos) throw std::runtime_error(kept_name + ": no '#--- model.mtl' line");
+  write(folder / "model.mtl", kept.substr(split + marker.size()));
+  return write(folder / "model.obj", kept.substr(0, split + 1));
 }
 
 }  // namespace
@@ -135,12 +147,8 @@ TEST(FuzzFindings, GltfImageMimeTypeWithoutSlashIsRefused) {
 // "#--- model.mtl" line and the MTL, as fuzz/fuzz_obj.cpp splits it.
 TEST(FuzzFindings, MtlWithATextureBeforeAnyMaterialIsRefusedNotCrashed) {
   const auvnet::test::ScratchDir scratch;
-  const std::string kept = auvnet::test::read_file(kRegressions / "obj" / "mtl-texture-before-newmtl");
-  const size_t split = kept.find("\n#--- model.mtl\n");
-  ASSERT_NE(split, std::string::npos);
   const fs::path folder = scratch.path();
-  const fs::path obj = write(folder / "model.obj", kept.substr(0, split + 1));
-  const fs::path mtl = write(folder / "model.mtl", kept.substr(split + std::string("\n#--- model.mtl\n").size()));
+  const fs::path obj = write_kept_obj("mtl-texture-before-newmtl", folder), mtl = folder / "model.mtl";
   const std::string message = message_of<geometry::GeometryError>([&] { geometry::load_mesh(obj); });
   EXPECT_NE(message.find(mtl.string() + ": line "), std::string::npos) << message;
   EXPECT_NE(message.find("a material statement before any 'newmtl'"), std::string::npos) << message;
@@ -156,18 +164,19 @@ TEST(FuzzFindings, MtlWithATextureBeforeAnyMaterialIsRefusedNotCrashed) {
 // (model.mtl) instead. The check now splits lines as Assimp does and reads that fallback too.
 TEST(FuzzFindings, MtlThatAssimpFallsBackToIsCheckedToo) {
   const auvnet::test::ScratchDir scratch;
-  const std::string kept = auvnet::test::read_file(kRegressions / "obj" / "mtl-fallback-after-a-nul");
-  const size_t split = kept.find("\n#--- model.mtl\n");
-  ASSERT_NE(split, std::string::npos);
   const fs::path folder = scratch.path();
-  const fs::path obj = write(folder / "model.obj", kept.substr(0, split + 1));
-  const fs::path mtl = write(folder / "model.mtl", kept.substr(split + std::string("\n#--- model.mtl\n").size()));
+  const fs::path obj = write_kept_obj("mtl-fallback-after-a-nul", folder), mtl = folder / "model.mtl";
   const std::string message = message_of<geometry::GeometryError>([&] { geometry::load_mesh(obj); });
-  EXPECT_NE(message.find(mtl.string() + ": line 2: a material statement before any 'newmtl'"), std::string::npos) << message;
-  // Each way alone: a lone '\r' before the statement, and a named library that exists.
-  write(folder / "cr.obj", "v 0 0 0\rmtllib model.mtl\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
-  EXPECT_NE(message_of<geometry::GeometryError>([&] { geometry::load_mesh(folder / "cr.obj"); }).find(mtl.string()),
-            std::string::npos);
+  EXPECT_NE(message.find(mtl.string() + ": line 2: a material statement before any 'newmtl'"), std::string::npos)
+      << message;
+  // Each way alone: the statement after a lone '\r', and a missing library named on a line of its own.
+  for (const std::string& text : {"v 0 0 0\rmtllib model.mtl\nv 1 0 0\nv 0 1 0\nf 1 2 3\n",
+                                  "mtllib gone.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"}) {
+    write(obj, text);
+    EXPECT_NE(message_of<geometry::GeometryError>([&] { geometry::load_mesh(obj); }).find(mtl.string()),
+              std::string::npos)
+        << text;
+  }
   write(folder / "model.mtl", "newmtl m0\nKd 1 0 0\n");
   std::vector<std::string> warnings;
   write(folder / "model.obj", "mtllib gone.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl m0\nf 1 2 3\n");
