@@ -85,16 +85,22 @@ TEST(FuzzFindings, PlyWithDamagedHeaderLinesIsRefusedNotCrashed) {
   }
 }
 
-// Assimp's PLY reader indexed the vertices with whatever a face said and read a damaged ASCII
-// body into a bus error and past 2 GB (found by the UBSan-only fuzz tree); the body is now read
-// once as the header declares it (ply_checks.cpp), in ASCII and binary.
+// Assimp's PLY reader indexed the vertices with whatever a face said, read an ASCII element line
+// that was cut short on into the next lines (past 2 GB), made faces on a vertex element without z
+// (bus errors) and read past an "end_header" with a control character after it (a hang); all
+// found by the UBSan-only fuzz tree. The header is now checked for x, y and z and for control
+// characters, and the body read once as the header declares it, one element per ASCII line.
 TEST(FuzzFindings, PlyBodyThatDoesNotMatchItsHeaderIsRefused) {
-  const fs::path bus = kRegressions / "ply" / "ascii-body-word-that-is-no-number-bus-error.ply";
-  EXPECT_EQ(message_of<geometry::GeometryError>([&] { geometry::load_mesh(bus); }),
-            bus.string() + ": vertex 3 of 72: 's' is cut off or not a number");
-  const fs::path memory = kRegressions / "ply" / "face-index-outside-the-vertices-out-of-memory.ply";
-  EXPECT_EQ(message_of<geometry::GeometryError>([&] { geometry::load_mesh(memory); }),
-            memory.string() + ": face 0 of 24: vertex index 705071986 outside the 72 vertices");
+  for (const auto& [kept, problem] : {
+           std::pair<std::string, std::string>{"ascii-body-word-that-is-no-number-bus-error.ply",
+                                               "vertex 2 of 72: its line holds 4 values more than its properties"},
+           {"ascii-vertex-line-cut-short-out-of-memory.ply", "vertex 18 of 72: 'nx' is cut off or not a number"},
+           {"vertex-without-z-bus-error.ply", "the vertex element has no property 'x'"},
+           {"end-header-with-a-control-character-hang.ply", "line 3: malformed header line 'comment CyCreate"}}) {
+    const fs::path ply = kRegressions / "ply" / kept;
+    const std::string message = message_of<geometry::GeometryError>([&] { geometry::load_mesh(ply); });
+    EXPECT_EQ(message.rfind(ply.string() + ": " + problem, 0), 0u) << message;
+  }
   const auvnet::test::ScratchDir scratch;
   const std::string header = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
                              "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n";
@@ -102,7 +108,10 @@ TEST(FuzzFindings, PlyBodyThatDoesNotMatchItsHeaderIsRefused) {
                                                                           "face 0 of 1: vertex index 3 outside the 3"},
                                       {"0 0 0\n1 0 0\n0 1 0\n3 0 1\n", "face 0 of 1: 'vertex_indices' is cut off"},
                                       {"0 0 0\n1 0 0\n0 1 0\n-3 0 1 2\n", "face 0 of 1: a list of -3"},
-                                      {"0 0 0\n1 0 0\n0 one 0\n3 0 1 2\n", "vertex 2 of 3: 'y' is cut off or not"}}) {
+                                      {"0 0 0\n1 0 0\n0 one 0\n3 0 1 2\n", "vertex 2 of 3: 'y' is cut off or not"},
+                                      {"0 0 0\n1 0\n0 0 1 0\n3 0 1 2\n", "vertex 1 of 3: 'z' is cut off"},
+                                      {"0 0 0 7\n1 0 0\n0 1 0\n3 0 1 2\n", "vertex 0 of 3: its line holds 1 values more"},
+                                      {"0 0 0\n1 0 0\n0 1 0\n\n\n", "face 0 of 1: the file ends before it"}}) {
     const fs::path ply = write(scratch.path() / "bad.ply", header + body);
     EXPECT_NE(message_of<geometry::GeometryError>([&] { geometry::load_mesh(ply); }).find(problem), std::string::npos)
         << problem;

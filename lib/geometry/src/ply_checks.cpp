@@ -65,24 +65,40 @@ bool read_property_line(std::istringstream& words, Property* property) {
   return static_cast<bool>(words >> property->name) && !(words >> rest);
 }
 
-// The values of a PLY body one at a time, in ASCII or binary (either byte order).
+// The values of a PLY body one at a time, in ASCII or binary (either byte order). An ASCII body
+// holds one element per line, as Assimp reads it: a line with fewer values than its element has
+// properties sent Assimp's reader into the following lines and past 2 GB (fuzz/regressions/ply).
 class BodyValues {
  public:
   BodyValues(std::string bytes, bool ascii, bool big_endian)
       : bytes_(std::move(bytes)), ascii_(ascii), big_endian_(big_endian) {}
 
-  // The next value, read as `type`; false where the file ends or (ASCII) a word is no number.
+  // Starts the next element: in ASCII, its line (blank lines are skipped). False where the file ends.
+  bool start_element() {
+    if (!ascii_) return true;
+    words_.clear();
+    while (words_.empty() && at_ < bytes_.size()) {
+      const size_t end = std::min(bytes_.find('\n', at_), bytes_.size());
+      std::istringstream line(bytes_.substr(at_, end - at_));
+      for (std::string word; line >> word;) words_.push_back(word);
+      at_ = end + 1;
+    }
+    next_word_ = 0;
+    return !words_.empty();
+  }
+
+  // The number of the element's line's values that were not read (ASCII; 0 in binary).
+  size_t unread() const { return ascii_ ? words_.size() - next_word_ : 0; }
+
+  // The element's next value, read as `type`; false where it is cut off or (ASCII) no number.
   bool next(const std::string& type, double* value) {
     return ascii_ ? next_word(value) : next_binary(type, value);
   }
 
  private:
   bool next_word(double* value) {
-    while (at_ < bytes_.size() && std::isspace(static_cast<unsigned char>(bytes_[at_]))) ++at_;
-    const size_t begin = at_;
-    while (at_ < bytes_.size() && !std::isspace(static_cast<unsigned char>(bytes_[at_]))) ++at_;
-    if (begin == at_) return false;
-    const std::string word = bytes_.substr(begin, at_ - begin);
+    if (next_word_ == words_.size()) return false;
+    const std::string& word = words_[next_word_++];
     char* end = nullptr;
     *value = std::strtod(word.c_str(), &end);
     return end == word.c_str() + word.size();
@@ -113,6 +129,8 @@ class BodyValues {
   std::string bytes_;
   size_t at_ = 0;
   bool ascii_, big_endian_;
+  std::vector<std::string> words_;  // the ASCII element's values
+  size_t next_word_ = 0;
 };
 
 std::string number(double value) {
@@ -138,6 +156,7 @@ void check_ply_body(const fs::path& ply, std::string bytes, bool ascii, bool big
         throw GeometryError(ply.string() + ": " + e.name + " " + std::to_string(i) + " of " +
                             std::to_string(e.count) + ": " + what);
       };
+      if (!values.start_element()) fail("the file ends before it");
       for (const Property& p : e.properties) {
         double value = 0;
         const auto read = [&](const std::string& type) {
@@ -159,6 +178,7 @@ void check_ply_body(const fs::path& ply, std::string bytes, bool ascii, bool big
           }
         }
       }
+      if (values.unread() > 0) fail("its line holds " + std::to_string(values.unread()) + " values more than its properties");
     }
   }
 }
@@ -180,6 +200,12 @@ void check_ply(const fs::path& ply) {
     if (lines > 4096) fail("no end_header in its first 4096 lines");
     if (!line.empty() && line.back() == '\r') line.pop_back();
     const auto malformed = [&] { fail("line " + std::to_string(lines + 2) + ": malformed header line '" + line.substr(0, 80) + "'"); };
+    // Words are split at spaces and tabs only, as Assimp splits them: a header line with any other
+    // control character is read differently by the two (an "end_header\v" Assimp read past).
+    const bool control = std::any_of(line.begin(), line.end(), [](char c) {
+      return std::iscntrl(static_cast<unsigned char>(c)) && c != '\t';
+    });
+    if (control) malformed();
     std::istringstream words(line);
     std::string keyword;
     if (!(words >> keyword)) continue;  // a blank line
@@ -202,6 +228,17 @@ void check_ply(const fs::path& ply) {
       if (elements.empty() || !read_property_line(words, &property)) malformed();
       elements.back().properties.push_back(property);
     } else if (keyword == "end_header") {
+      if (!(words >> keyword).fail()) malformed();  // Assimp reads no end_header with more after it
+      // Assimp's reader needs a vertex's x, y and z, and without z built faces on vertices it did
+      // not make (bus errors in its post-processing; fuzz/regressions/ply).
+      for (const Element& e : elements) {
+        if (e.name != "vertex") continue;
+        for (const char* axis : {"x", "y", "z"}) {
+          const bool given = std::any_of(e.properties.begin(), e.properties.end(),
+                                         [&](const Property& p) { return p.name == axis && p.count_type.empty(); });
+          if (!given) fail("the vertex element has no property '" + std::string(axis) + "'");
+        }
+      }
       const auto body = static_cast<unsigned long long>(fs::file_size(ply) - static_cast<std::uintmax_t>(in.tellg()));
       unsigned long long needed = 0;
       for (const Element& e : elements) {
