@@ -87,16 +87,18 @@ TEST(FuzzFindings, PlyWithDamagedHeaderLinesIsRefusedNotCrashed) {
 
 // Assimp's PLY reader indexed the vertices with whatever a face said, read an ASCII element line
 // that was cut short on into the next lines (past 2 GB), made faces on a vertex element without z
-// (bus errors) and read past an "end_header" with a control character after it (a hang); all
-// found by the UBSan-only fuzz tree. The header is now checked for x, y and z and for control
-// characters, and the body read once as the header declares it, one element per ASCII line.
+// (bus errors), ran into a bus error on a face of no corners and read past an "end_header" with a
+// control character after it (a hang); all found by the UBSan-only fuzz tree. The header is now
+// checked for x, y and z and for control characters, and the body read once as the header
+// declares it, one element per ASCII line.
 TEST(FuzzFindings, PlyBodyThatDoesNotMatchItsHeaderIsRefused) {
   for (const auto& [kept, problem] : {
            std::pair<std::string, std::string>{"ascii-body-word-that-is-no-number-bus-error.ply",
                                                "vertex 2 of 72: its line holds 4 values more than its properties"},
            {"ascii-vertex-line-cut-short-out-of-memory.ply", "vertex 18 of 72: 'nx' is cut off or not a number"},
            {"vertex-without-z-bus-error.ply", "the vertex element has no property 'x'"},
-           {"end-header-with-a-control-character-hang.ply", "line 3: malformed header line 'comment CyCreate"}}) {
+           {"end-header-with-a-control-character-hang.ply", "line 3: malformed header line 'comment CyCreate"},
+           {"binary-face-of-no-corners-bus-error.ply", "face 0 of 24: a face of 0 corners"}}) {
     const fs::path ply = kRegressions / "ply" / kept;
     const std::string message = message_of<geometry::GeometryError>([&] { geometry::load_mesh(ply); });
     EXPECT_EQ(message.rfind(ply.string() + ": " + problem, 0), 0u) << message;

@@ -171,6 +171,8 @@ void check_ply_body(const fs::path& ply, std::string bytes, bool ascii, bool big
           fail("a list of " + number(value) + " '" + p.name + "' items");
         }
         const bool indices = e.name == "face" && (p.name == "vertex_index" || p.name == "vertex_indices");
+        // Assimp's post-processing runs into a bus error on a face of no corners (fuzz/regressions/ply).
+        if (indices && value < 3) fail("a face of " + number(value) + " corners");
         for (long k = 0, n = static_cast<long>(value); k < n; ++k) {
           read(p.type);
           if (indices && !(value >= 0 && value < static_cast<double>(vertices) && value == std::floor(value))) {

@@ -10,8 +10,10 @@ namespace auvnet::geometry {
 
 // Throws GeometryError naming the file when its header is malformed or declares more elements
 // than the bytes after it could hold (each property takes at least one byte in a binary file,
-// two in an ASCII one), or when its body ends early, holds a word that is no number (ASCII), a
-// list of more than a million items or a face vertex index outside the vertices.
+// two in an ASCII one), has a vertex element without x, y or z, or a control character in a line;
+// or when its body ends early, holds a word that is no number or an element line with more values
+// than its properties (ASCII), a list of more than a million items, a face of fewer than three
+// corners or a face vertex index outside the vertices.
 void check_ply(const std::filesystem::path& ply);
 
 }  // namespace auvnet::geometry
