@@ -7,7 +7,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
-#include <iterator>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -20,26 +20,28 @@ namespace auvnet::geometry {
 
 namespace {
 
-bool is_ply_type(const std::string& type) {
-  static const char* const kTypes[] = {"char",  "uchar", "short", "ushort", "int",    "uint",   "float",   "double",
-                                       "int8",  "uint8", "int16", "uint16", "int32", "uint32", "float32", "float64"};
-  for (const char* known : kTypes) {
-    if (type == known) return true;
-  }
-  return false;
-}
+// PLY's scalar types, each under both of its names.
+enum class Scalar { kInt8, kUint8, kInt16, kUint16, kInt32, kUint32, kFloat32, kFloat64 };
 
-// Bytes of a value of a PLY type in a binary body.
-size_t size_of(const std::string& type) {
-  if (type == "char" || type == "uchar" || type == "int8" || type == "uint8") return 1;
-  if (type == "short" || type == "ushort" || type == "int16" || type == "uint16") return 2;
-  if (type == "double" || type == "float64") return 8;
-  return 4;
+std::optional<Scalar> scalar_named(const std::string& type) {
+  static const std::pair<const char*, Scalar> kNames[] = {
+      {"char", Scalar::kInt8},     {"int8", Scalar::kInt8},       {"uchar", Scalar::kUint8},
+      {"uint8", Scalar::kUint8},   {"short", Scalar::kInt16},     {"int16", Scalar::kInt16},
+      {"ushort", Scalar::kUint16}, {"uint16", Scalar::kUint16},   {"int", Scalar::kInt32},
+      {"int32", Scalar::kInt32},   {"uint", Scalar::kUint32},     {"uint32", Scalar::kUint32},
+      {"float", Scalar::kFloat32}, {"float32", Scalar::kFloat32}, {"double", Scalar::kFloat64},
+      {"float64", Scalar::kFloat64}};
+  for (const auto& [name, scalar] : kNames) {
+    if (type == name) return scalar;
+  }
+  return std::nullopt;
 }
 
 struct Property {
-  std::string count_type;  // empty for a scalar property
-  std::string type, name;
+  bool list = false;
+  Scalar count_type = Scalar::kUint8;  // of a list's length
+  Scalar type = Scalar::kFloat32;      // of the value, or of each of a list's items
+  std::string name;
 };
 
 struct Element {
@@ -50,18 +52,15 @@ struct Element {
 
 // "property TYPE NAME" or "property list COUNT_TYPE ITEM_TYPE NAME", nothing after.
 bool read_property_line(std::istringstream& words, Property* property) {
-  std::string type, rest;
+  std::string type, count_type, rest;
   if (!(words >> type)) return false;
-  if (type == "list") {
-    if (!(words >> property->count_type >> property->type) || !is_ply_type(property->count_type) ||
-        !is_ply_type(property->type)) {
-      return false;
-    }
-  } else if (is_ply_type(type)) {
-    property->type = type;
-  } else {
-    return false;
+  property->list = type == "list";
+  if (property->list) {
+    if (!(words >> count_type >> type) || !scalar_named(count_type)) return false;
+    property->count_type = *scalar_named(count_type);
   }
+  if (!scalar_named(type)) return false;
+  property->type = *scalar_named(type);
   return static_cast<bool>(words >> property->name) && !(words >> rest);
 }
 
@@ -91,7 +90,7 @@ class BodyValues {
   size_t unread() const { return ascii_ ? words_.size() - next_word_ : 0; }
 
   // The element's next value, read as `type`; false where it is cut off or (ASCII) no number.
-  bool next(const std::string& type, double* value) {
+  bool next(Scalar type, double* value) {
     return ascii_ ? next_word(value) : next_binary(type, value);
   }
 
@@ -104,8 +103,9 @@ class BodyValues {
     return end == word.c_str() + word.size();
   }
 
-  bool next_binary(const std::string& type, double* value) {
-    const size_t size = size_of(type);
+  bool next_binary(Scalar type, double* value) {
+    static constexpr size_t kSizes[] = {1, 1, 2, 2, 4, 4, 4, 8};
+    const size_t size = kSizes[static_cast<int>(type)];
     if (bytes_.size() - at_ < size) return false;
     unsigned char raw[8];
     std::memcpy(raw, bytes_.data() + at_, size);
@@ -115,14 +115,16 @@ class BodyValues {
       std::memcpy(&zero, raw, sizeof zero);
       return static_cast<double>(zero);
     };
-    if (type == "float" || type == "float32") *value = as(float{});
-    else if (size == 8) *value = as(double{});
-    else if (type == "char" || type == "int8") *value = as(std::int8_t{});
-    else if (size == 1) *value = as(std::uint8_t{});
-    else if (type == "short" || type == "int16") *value = as(std::int16_t{});
-    else if (size == 2) *value = as(std::uint16_t{});
-    else if (type == "int" || type == "int32") *value = as(std::int32_t{});
-    else *value = as(std::uint32_t{});
+    switch (type) {
+      case Scalar::kInt8: *value = as(std::int8_t{}); break;
+      case Scalar::kUint8: *value = as(std::uint8_t{}); break;
+      case Scalar::kInt16: *value = as(std::int16_t{}); break;
+      case Scalar::kUint16: *value = as(std::uint16_t{}); break;
+      case Scalar::kInt32: *value = as(std::int32_t{}); break;
+      case Scalar::kUint32: *value = as(std::uint32_t{}); break;
+      case Scalar::kFloat32: *value = as(float{}); break;
+      case Scalar::kFloat64: *value = as(double{}); break;
+    }
     return true;
   }
 
@@ -159,10 +161,10 @@ void check_ply_body(const fs::path& ply, std::string bytes, bool ascii, bool big
       if (!values.start_element()) fail("the file ends before it");
       for (const Property& p : e.properties) {
         double value = 0;
-        const auto read = [&](const std::string& type) {
+        const auto read = [&](Scalar type) {
           if (!values.next(type, &value)) fail("'" + p.name + "' is cut off or not a number");
         };
-        if (p.count_type.empty()) {
+        if (!p.list) {
           read(p.type);
           continue;
         }
@@ -237,7 +239,7 @@ void check_ply(const fs::path& ply) {
         if (e.name != "vertex") continue;
         for (const char* axis : {"x", "y", "z"}) {
           const bool given = std::any_of(e.properties.begin(), e.properties.end(),
-                                         [&](const Property& p) { return p.name == axis && p.count_type.empty(); });
+                                         [&](const Property& p) { return p.name == axis && !p.list; });
           if (!given) fail("the vertex element has no property '" + std::string(axis) + "'");
         }
       }
@@ -251,8 +253,10 @@ void check_ply(const fs::path& ply) {
         }
         needed += e.count * each;
       }
-      check_ply_body(ply, std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()), ascii,
-                     big_endian, elements);
+      std::string rest(body, '\0');
+      in.read(rest.data(), static_cast<std::streamsize>(body));
+      rest.resize(static_cast<size_t>(in.gcount()));
+      check_ply_body(ply, std::move(rest), ascii, big_endian, elements);
       return;
     } else {
       malformed();
