@@ -73,7 +73,7 @@ endif()
 install(DIRECTORY data/configs/ DESTINATION ${CMAKE_INSTALL_DATADIR}/auvnet/configs)
 # One targets file per library, so that find_package(auvnet COMPONENTS geometry) loads only what
 # the geometry layer needs (no Torch); cmake/auvnetConfig.cmake.in loads them in layer order.
-foreach(component common geometry learn learn_io texture eval synth)
+foreach(component common geometry learn learn_io texture eval synth svr)
   if(TARGET auvnet_${component})
     install(EXPORT auvnet_${component}Targets NAMESPACE auvnet:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/auvnet)
   endif()

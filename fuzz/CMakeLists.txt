@@ -68,7 +68,7 @@ auvnet_fuzzer(part_labels LIBRARIES auvnet::eval
   WITHOUT_LIBRARY lib/eval/src/part_labels.cpp lib/eval/src/nearest.cpp
   INCLUDES lib/eval/include lib/eval/src LINK nanoflann::nanoflann nlohmann_json::nlohmann_json)
 auvnet_fuzzer(checkpoint_zip LIBRARIES auvnet::learn
-  WITHOUT_LIBRARY lib/learn/src/zip_checksums.cpp INCLUDES lib/learn/include lib/learn/src)
+  WITHOUT_LIBRARY lib/learn/src/zip_checksums.cpp INCLUDES lib/learn/include)
 auvnet_fuzzer(run_files LIBRARIES auvnet::learn_io
   WITHOUT_LIBRARY lib/learn/io/src/run_files.cpp INCLUDES lib/learn/include lib/learn/io/src
   LINK nlohmann_json::nlohmann_json)

@@ -2,7 +2,7 @@
 // (lib/learn/src/zip_checksums.cpp), which runs before LibTorch reads any checkpoint.
 #include "auvnet/learn/error.h"
 #include "fuzz_support.h"
-#include "zip_checksums.h"
+#include "auvnet/learn/zip_checksums.h"
 
 using namespace auvnet;
 

@@ -42,6 +42,10 @@ QUICK=(
   "auv-align2d --band-epochs 1"
   "auv-align2d --prior-epochs 1"
   "auv-synth:train --steps 20"
+  "auv-svr:render --azimuths 4"
+  "auv-svr:train --epochs 30"
+  "auv-svr:eval --inputs 1,5"
+  "auv-svr:eval --chamfer-points 2000"
 )
 
 # The README's ```sh blocks, one command per line (backslash continuations joined), without the

@@ -43,6 +43,7 @@ add_executable(geometry_tests
   geometry/frame_test.cpp
   geometry/hdf5_file_test.cpp
   geometry/import_test.cpp
+  geometry/isosurface_test.cpp
   geometry/neighbours_test.cpp
   geometry/preprocess_test.cpp
   geometry/prior_cars_test.cpp
@@ -149,13 +150,14 @@ add_executable(eval_tests
   eval/point_transfer_test.cpp
   eval/uv_distortion_test.cpp
   eval/uv_overlap_test.cpp
+  eval/view_metrics_test.cpp
   geometry/test_meshes.cpp
 )
 # learn/: the tiny preset, and learn_io to train the tiny run that eval_run_test evaluates.
 target_include_directories(eval_tests PRIVATE geometry learn)
 target_compile_definitions(eval_tests PRIVATE AUVNET_SHARED_DATA_DIR="${AUVNET_SHARED_DATA_DIR}")
-target_link_libraries(eval_tests PRIVATE auvnet::eval auvnet::learn_io auvnet::geometry opencv_core nlohmann_json::nlohmann_json
-  GTest::gtest GTest::gtest_main)
+target_link_libraries(eval_tests PRIVATE auvnet::eval auvnet::learn_io auvnet::geometry opencv_core opencv_imgproc
+  nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
 gtest_discover_tests(eval_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(synth_tests
@@ -172,6 +174,15 @@ target_compile_definitions(synth_tests PRIVATE AUVNET_SHARED_DATA_DIR="${AUVNET_
 target_link_libraries(synth_tests PRIVATE auvnet::synth auvnet::texture opencv_core opencv_imgcodecs
   GTest::gtest GTest::gtest_main)
 gtest_discover_tests(synth_tests DISCOVERY_TIMEOUT 60)
+
+# Single-view reconstruction: the networks' shapes, input images, a tiny model overfitting two shapes.
+add_executable(svr_tests
+  svr/input_image_test.cpp
+  svr/networks_test.cpp
+  svr/svr_model_test.cpp
+)
+target_link_libraries(svr_tests PRIVATE auvnet::svr opencv_core opencv_imgcodecs GTest::gtest GTest::gtest_main)
+gtest_discover_tests(svr_tests DISCOVERY_TIMEOUT 60)
 
 # Reliability (issue 21): bad inputs, damaged and interrupted runs, valid output files.
 add_subdirectory(reliability)

@@ -24,6 +24,7 @@ add_library(auvnet_geometry SHARED
   src/gltf_checks.cpp
   src/hdf5_file.cpp
   src/import.cpp
+  src/isosurface.cpp
   src/library_folder.cpp
   src/obj_checks.cpp
   src/ply_checks.cpp

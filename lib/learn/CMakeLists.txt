@@ -17,6 +17,7 @@ add_library(auvnet_learn SHARED
   src/precision.cpp
   src/schedule.cpp
   src/trainer.cpp
+  src/archive_file.cpp
   src/zip_checksums.cpp
   src/training_shape.cpp
   src/uv_mapper.cpp

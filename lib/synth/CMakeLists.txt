@@ -22,7 +22,7 @@ target_include_directories(auvnet_synth PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_options(auvnet_synth PRIVATE -Wall -Wextra)
 target_link_libraries(auvnet_synth PUBLIC torch auvnet::texture auvnet::geometry opencv_core
-  PRIVATE auvnet::common nlohmann_json::nlohmann_json opencv_imgproc opencv_imgcodecs)
+  PRIVATE auvnet::common auvnet::learn nlohmann_json::nlohmann_json opencv_imgproc opencv_imgcodecs)
 install(TARGETS auvnet_synth EXPORT auvnet_synthTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -2,7 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
+
+#include "auvnet/geometry/error.h"
+#include "message_of.h"
 
 namespace geo = auvnet::geometry;
 
@@ -56,4 +60,84 @@ TEST(Voxelize, LayoutIsXThenYThenZThenChannel) {
   EXPECT_EQ(grid.values[base], 1.0f);
   EXPECT_EQ(grid.values[base + 3], 0.75f);
   EXPECT_EQ(geo::voxel_of({0.5f, -0.5f, 0.0f}, 4), Eigen::Vector3i(3, 0, 2));
+}
+
+namespace {
+
+// An empty grid with the voxels of the box [lo, hi]^3's faces occupied.
+geo::VoxelGrid box_shell(int resolution, int lo, int hi) {
+  geo::VoxelGrid grid;
+  grid.resolution = resolution;
+  grid.values.assign(static_cast<size_t>(resolution * resolution * resolution * geo::VoxelGrid::kChannels), 0.0f);
+  for (int x = lo; x <= hi; ++x) {
+    for (int y = lo; y <= hi; ++y) {
+      for (int z = lo; z <= hi; ++z) {
+        const bool face = std::min({x, y, z}) == lo || std::max({x, y, z}) == hi;
+        if (face) grid.values[((x * resolution + y) * resolution + z) * geo::VoxelGrid::kChannels] = 1.0f;
+      }
+    }
+  }
+  return grid;
+}
+
+}  // namespace
+
+TEST(SolidOccupancy, FillsTheInsideOfAClosedShell) {
+  const int res = 8;
+  const std::vector<std::uint8_t> solid = geo::solid_occupancy(box_shell(res, 2, 6));
+  ASSERT_EQ(solid.size(), static_cast<size_t>(res * res * res));
+  for (int x = 0; x < res; ++x) {
+    for (int y = 0; y < res; ++y) {
+      for (int z = 0; z < res; ++z) {
+        const bool in_box = std::min({x, y, z}) >= 2 && std::max({x, y, z}) <= 6;
+        ASSERT_EQ(solid[(x * res + y) * res + z], in_box ? 1 : 0) << x << " " << y << " " << z;
+      }
+    }
+  }
+}
+
+TEST(SolidOccupancy, AShellOnTheGridsBorderIsFilledToo) {
+  // No empty border voxel to start the outside from: everything is solid.
+  const std::vector<std::uint8_t> solid = geo::solid_occupancy(box_shell(6, 0, 5));
+  EXPECT_EQ(std::count(solid.begin(), solid.end(), 1), 6 * 6 * 6);
+}
+
+TEST(SolidOccupancy, AShellWithAHoleLeaksAndKeepsOnlyItself) {
+  const int res = 8;
+  geo::VoxelGrid grid = box_shell(res, 2, 6);
+  grid.values[((2 * res + 4) * res + 4) * geo::VoxelGrid::kChannels] = 0.0f;  // one voxel of the x = 2 face
+  const std::vector<std::uint8_t> solid = geo::solid_occupancy(grid);
+  EXPECT_EQ(solid[(4 * res + 4) * res + 4], 0);  // the middle
+  EXPECT_EQ(solid[(2 * res + 4) * res + 4], 0);  // the hole
+  // The shell alone: 5^3 voxels less the 3^3 inside and the hole.
+  EXPECT_EQ(std::count(solid.begin(), solid.end(), 1), 5 * 5 * 5 - 3 * 3 * 3 - 1);
+}
+
+TEST(SolidOccupancy, VoxelsMeetingOnlyAlongAnEdgeStillCloseTheShell) {
+  // A face voxel moved out by one: the gap it leaves touches the outside only along edges.
+  const int res = 8;
+  geo::VoxelGrid grid = box_shell(res, 2, 6);
+  grid.values[((2 * res + 4) * res + 4) * geo::VoxelGrid::kChannels] = 0.0f;
+  grid.values[((1 * res + 4) * res + 4) * geo::VoxelGrid::kChannels] = 1.0f;
+  const std::vector<std::uint8_t> solid = geo::solid_occupancy(grid);
+  EXPECT_EQ(solid[(4 * res + 4) * res + 4], 1);
+  EXPECT_EQ(solid[(2 * res + 4) * res + 4], 1);
+  EXPECT_EQ(std::count(solid.begin(), solid.end(), 1), 5 * 5 * 5 + 1);
+}
+
+TEST(SolidOccupancy, AnEmptyGridIsAllOutside) {
+  geo::VoxelGrid grid;
+  grid.resolution = 16;
+  grid.values.assign(16 * 16 * 16 * geo::VoxelGrid::kChannels, 0.0f);
+  const std::vector<std::uint8_t> solid = geo::solid_occupancy(grid);
+  ASSERT_EQ(solid.size(), 16u * 16 * 16);
+  EXPECT_EQ(std::count(solid.begin(), solid.end(), 0), 16 * 16 * 16);
+}
+
+TEST(SolidOccupancy, RefusesAGridOfTheWrongSize) {
+  geo::VoxelGrid grid;
+  grid.resolution = 4;
+  grid.values.assign(4 * 4 * 4, 0.0f);  // one channel instead of five
+  EXPECT_NE(auvnet::test::message_of<geo::GeometryError>([&] { geo::solid_occupancy(grid); }).find("64 values"),
+            std::string::npos);
 }

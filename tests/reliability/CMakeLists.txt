@@ -1,9 +1,8 @@
 # Issue 21's tests: bad input where it enters each layer, and what a killed or starved run leaves.
 # Each would pass no more if the check it names were removed.
 add_executable(reliability_learn_tests checkpoint_test.cpp ${PROJECT_SOURCE_DIR}/tests/learn/synthetic_shapes.cpp)
-# The checksum reader is private to the learner: its header is included from lib/learn/src.
 target_include_directories(reliability_learn_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/learn
-  ${PROJECT_SOURCE_DIR}/tests/geometry ${PROJECT_SOURCE_DIR}/lib/learn/src)
+  ${PROJECT_SOURCE_DIR}/tests/geometry)
 target_link_libraries(reliability_learn_tests PRIVATE auvnet::learn GTest::gtest GTest::gtest_main)
 gtest_discover_tests(reliability_learn_tests DISCOVERY_TIMEOUT 120)
 
@@ -42,7 +41,7 @@ gtest_discover_tests(reliability_fuzz_findings_tests DISCOVERY_TIMEOUT 120)
 # an uninterrupted run's.
 set(AUVNET_CLI_WORK ${CMAKE_CURRENT_BINARY_DIR}/cli)
 set(AUVNET_CLI_CASES export-sizes export-failure-counted export-killed damaged-checkpoint full-disk fit-twice
-    transfer-cell preprocess-counts valid-glb killed-preprocess killed-fit killed-export)
+    transfer-cell preprocess-counts valid-glb svr killed-preprocess killed-fit killed-export)
 foreach(name setup ${AUVNET_CLI_CASES})
   add_test(NAME reliability_cli_${name}
     COMMAND ${CMAKE_COMMAND} -E env GLTF_VALIDATOR=${PROJECT_BINARY_DIR}/tools/node_modules/gltf-validator

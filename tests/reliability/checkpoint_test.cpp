@@ -11,7 +11,7 @@
 #include "auvnet/learn/error.h"
 #include "auvnet/learn/trainer.h"
 #include "synthetic_shapes.h"
-#include "zip_checksums.h"
+#include "auvnet/learn/zip_checksums.h"
 
 namespace learn = auvnet::learn;
 namespace fs = std::filesystem;
@@ -79,7 +79,7 @@ TEST(Checksums, ATruncatedCheckpointIsRefused) {
   small_trainer().save(file);
   fs::resize_file(file, fs::file_size(file) - 100);
   learn::Trainer other = small_trainer();
-  EXPECT_NE(message_of<learn::LearnError>([&] { other.load(file); }).find("damaged checkpoint"), std::string::npos);
+  EXPECT_NE(message_of<learn::LearnError>([&] { other.load(file); }).find("damaged file"), std::string::npos);
   fs::remove_all(file.parent_path());
 }
 

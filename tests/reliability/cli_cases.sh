@@ -6,7 +6,7 @@
 set -uo pipefail
 APPS=$1 SOURCE=$2 WORK=$3 CASE=$4
 PRE=$APPS/preprocess/auv-preprocess FIT=$APPS/fit/auv-fit EXPORT=$APPS/export/auv-export
-TRANSFER=$APPS/transfer/auv-transfer SYNTH=$APPS/synth/auv-synth
+TRANSFER=$APPS/transfer/auv-transfer SYNTH=$APPS/synth/auv-synth SVR=$APPS/svr/auv-svr
 
 fail() { echo "FAIL ($CASE): $*"; exit 1; }
 
@@ -254,6 +254,64 @@ valid-glb)
     || fail "auv-synth sample"
   node "$SOURCE/tests/reliability/validate_glb.js" "$WORK"/export/*/model.glb "$WORK/$CASE/transfer/transfer.glb" \
     "$WORK/$CASE"/synth/*/sample-*/model.glb || fail "validator"
+  ;;
+svr)
+  # auv-svr's whole path on the tiny run: views of both cars, a model trained on ATT alone, a
+  # textured mesh predicted from one view of M8 (the held-out car) and the texture put on M8's own
+  # mesh, the evaluation against the nearest-texture baseline; then bad input at each step.
+  C=$WORK/$CASE
+  run render $SVR render --dataset "$WORK/data" --out "$C/views" --size 64 --azimuths 4 --elevations 20
+  [ "$status" -eq 0 ] || fail "render: exit status $status"
+  run train $SVR train --run "$WORK/run" --views "$C/views" --exports "$WORK/export" --out "$C/svr.pt" --exclude M8 \
+    --epochs 30 --batch 4 --points 512 --threads 1
+  [ "$status" -eq 0 ] || fail "train: exit status $status"
+  grep -q "training on 1 shapes x 4 views, 30 epochs" "$C/train.out" || fail "train: no summary line"
+  grep -q "^epoch 30/30 " "$C/train.out" || fail "train: no line for the last epoch"
+  run predict $SVR predict --run "$WORK/run" --model "$C/svr.pt" --image "$C/views/M8/view_01.png" --out "$C/predicted" \
+    --resolution 32 --threads 1
+  [ "$status" -eq 0 ] || fail "predict: exit status $status"
+  run on-mesh $SVR predict --run "$WORK/run" --model "$C/svr.pt" --image "$C/views/M8/view_01.png" --out "$C/on-mesh" \
+    --mesh "$WORK/input/M8/model.obj" --threads 1
+  [ "$status" -eq 0 ] || fail "predict --mesh: exit status $status"
+  for out in predicted on-mesh; do
+    for f in model.obj model.mtl model.glb chart-0.png chart-1.png; do [ -s "$C/$out/$f" ] || fail "$out/$f missing"; done
+  done
+  if [ -n "${GLTF_VALIDATOR:-}" ] && [ -f "$GLTF_VALIDATOR/index.js" ]; then
+    node "$SOURCE/tests/reliability/validate_glb.js" "$C/predicted/model.glb" "$C/on-mesh/model.glb" || fail "validator"
+  fi
+  run eval $SVR eval --run "$WORK/run" --model "$C/svr.pt" --views "$C/views" --exports "$WORK/export" --out "$C/eval" \
+    --inputs 1 --resolution 32 --chamfer-points 500 --cell 48 --threads 1
+  [ "$status" -eq 0 ] || fail "eval: exit status $status"
+  grep -q "^1/1 M8 camera 1: SSIM 0\.[0-9]* (baseline 0\.[0-9]*, nearest ATT)" "$C/eval.out" || fail "eval: no line for M8"
+  grep -q "| SSIM, input view (higher is better) | 0\.[0-9]* | 0\.[0-9]* |" "$C/eval/svr.md" || fail "eval: svr.md"
+  [ "$(od -An -tx1 -j1 -N3 "$C/eval/svr_sheet.png" | tr -d ' \n')" = 504e47 ] || fail "eval: svr_sheet.png is no PNG"
+
+  echo "not an image" >"$C/note.png"
+  refused image-missing "$C/none.png: no such file" $SVR predict --run "$WORK/run" --model "$C/svr.pt" --image "$C/none.png" --out "$C/x"
+  refused image-text "$C/note.png: not an image OpenCV can read" \
+    $SVR predict --run "$WORK/run" --model "$C/svr.pt" --image "$C/note.png" --out "$C/x"
+  cp "$C/svr.pt" "$C/damaged.pt"
+  size=$(stat -c %s "$C/damaged.pt")
+  head -c 512 /dev/zero | tr '\0' 'Z' | dd of="$C/damaged.pt" bs=1 seek=$((size / 2)) conv=notrunc status=none
+  refused model-damaged "fails its CRC-32 checksum" \
+    $SVR predict --run "$WORK/run" --model "$C/damaged.pt" --image "$C/views/M8/view_01.png" --out "$C/x"
+  refused model-foreign "not an SVR model" \
+    $SVR predict --run "$WORK/run" --model "$WORK/run/checkpoint.pt" --image "$C/views/M8/view_01.png" --out "$C/x"
+  [ ! -e "$C/x" ] || fail "a refused prediction wrote $C/x"
+  cp -r "$C/predicted" "$C/predicted-before"
+  refused out-kept "note.png" \
+    $SVR predict --run "$WORK/run" --model "$C/svr.pt" --image "$C/note.png" --out "$C/predicted"
+  diff -r "$C/predicted-before" "$C/predicted" >/dev/null || fail "a refused prediction changed the earlier one"
+  refused all-excluded "no shapes left to train on" $SVR train --run "$WORK/run" --views "$C/views" \
+    --exports "$WORK/export" --out "$C/y.pt" --exclude ATT,M8
+  refused no-views "cameras.json: no such file" $SVR train --run "$WORK/run" --views "$C/predicted" --exports "$WORK/export" \
+    --out "$C/y.pt"
+  cp -r "$C/views" "$C/views-short" && rm "$C/views-short/ATT/view_02.png"
+  refused view-missing "views-short/ATT/view_02.png: no such view" $SVR train --run "$WORK/run" --views "$C/views-short" \
+    --exports "$WORK/export" --out "$C/y.pt"
+  refused eval-camera "input camera 9 is not one of the 4 cameras" $SVR eval --run "$WORK/run" --model "$C/svr.pt" \
+    --views "$C/views" --exports "$WORK/export" --out "$C/e" --inputs 9
+  [ ! -e "$C/y.pt" ] && [ ! -e "$C/e" ] || fail "a refused command wrote its output"
   ;;
 killed-preprocess)
   # One shape after the other, 20000 points each so that the writes are a good part of the run. A

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
+
+#include "auvnet/geometry/error.h"
 
 namespace auvnet::geometry {
 
@@ -34,6 +37,45 @@ VoxelGrid voxelize(const PointCloud& cloud, int resolution) {
     for (int c = 0; c < 4; ++c) out[1 + c] = static_cast<float>(sums[cell * 4 + c] / counts[cell]);
   }
   return grid;
+}
+
+std::vector<std::uint8_t> solid_occupancy(const VoxelGrid& grid) {
+  const int n = grid.resolution;
+  const size_t cells = n > 0 ? static_cast<size_t>(n) * n * n : 0;
+  if (n < 0 || grid.values.size() != cells * VoxelGrid::kChannels) {
+    throw GeometryError("solid_occupancy: the grid has " + std::to_string(grid.values.size()) +
+                        " values, not resolution^3 * " + std::to_string(VoxelGrid::kChannels) + " for resolution " +
+                        std::to_string(n));
+  }
+  // Everything starts solid; the outside is carved away by a flood from the border's empty voxels,
+  // with an explicit stack (a 128^3 grid would overflow the call stack of a recursive one).
+  std::vector<std::uint8_t> solid(cells, 1);
+  std::vector<Eigen::Vector3i> stack;
+  auto carve = [&](const Eigen::Vector3i& v) {
+    const size_t cell = (static_cast<size_t>(v.x()) * n + v.y()) * n + v.z();
+    if (solid[cell] == 0 || grid.values[cell * VoxelGrid::kChannels] > 0.5f) return;  // done, or surface
+    solid[cell] = 0;
+    stack.push_back(v);
+  };
+  for (int x = 0; x < n; ++x) {
+    for (int y = 0; y < n; ++y) {
+      for (int z = 0; z < n; ++z) {
+        if (std::min({x, y, z}) == 0 || std::max({x, y, z}) == n - 1) carve({x, y, z});
+      }
+    }
+  }
+  while (!stack.empty()) {
+    const Eigen::Vector3i v = stack.back();
+    stack.pop_back();
+    for (int axis = 0; axis < 3; ++axis) {
+      for (int step : {-1, 1}) {
+        Eigen::Vector3i next = v;
+        next[axis] += step;
+        if (next[axis] >= 0 && next[axis] < n) carve(next);
+      }
+    }
+  }
+  return solid;
 }
 
 }  // namespace auvnet::geometry

@@ -1,15 +1,14 @@
 #include "auvnet/learn/trainer.h"
 
 #include <cmath>
-#include <fstream>
 #include <numeric>
-#include <sstream>
 
 #include "auvnet/common/random.h"
 #include "auvnet/common/stopwatch.h"
 #include "auvnet/learn/error.h"
 #include "autocast_guard.h"
-#include "zip_checksums.h"
+#include "auvnet/learn/archive_file.h"
+#include "auvnet/learn/zip_checksums.h"
 
 namespace fs = std::filesystem;
 
@@ -226,24 +225,7 @@ void Trainer::save(const fs::path& file, const std::map<std::string, std::string
   archive.write("shapes", c10::IValue(joined_names(shapes_)));
   archive.write("seed", c10::IValue(static_cast<int64_t>(options_.seed)));
   archive.write("shapes_per_update", c10::IValue(static_cast<int64_t>(shapes_per_update())));
-  // Into memory first: LibTorch's file writer reports a full disk from its destructor, which
-  // ends the process. Then beside the target, checked, and renamed: a crash or a full disk
-  // mid-write never leaves a broken checkpoint (or a temporary one) behind.
-  std::ostringstream bytes;
-  archive.save_to(bytes);
-  const std::string contents = bytes.str();
-  const fs::path temporary = file.parent_path() / ("." + file.filename().string() + ".tmp");
-  std::error_code ignored;
-  try {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    out.write(contents.data(), static_cast<std::streamsize>(contents.size()));
-    out.close();
-    if (!out) throw std::runtime_error("disk full or no permission?");
-    fs::rename(temporary, file);
-  } catch (const std::exception& e) {
-    fs::remove(temporary, ignored);
-    throw LearnError(file.string() + ": cannot write the checkpoint (" + e.what() + ")");
-  }
+  write_archive(archive, file, "checkpoint");
 }
 
 std::map<std::string, std::string> Trainer::load(const fs::path& file) {

@@ -1,4 +1,4 @@
-#include "zip_checksums.h"
+#include "auvnet/learn/zip_checksums.h"
 
 #include <array>
 #include <fstream>
@@ -37,7 +37,7 @@ class Bytes {
   const unsigned char* at(std::uint64_t offset) const { return data_.data() + offset; }
 
   [[noreturn]] void fail(const std::string& what) const {
-    throw LearnError(file_.string() + ": damaged checkpoint (" + what + ")");
+    throw LearnError(file_.string() + ": damaged file (" + what + ")");
   }
 
  private:
@@ -64,7 +64,7 @@ Directory find_directory(const Bytes& b) {
     }
     return d;
   }
-  b.fail("no ZIP directory at its end: not a checkpoint, or cut short");
+  b.fail("no ZIP directory at its end: not a LibTorch archive, or cut short");
 }
 
 }  // namespace

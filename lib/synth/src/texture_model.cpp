@@ -1,9 +1,7 @@
 #include "auvnet/synth/texture_model.h"
 
-#include <fstream>
-#include <sstream>
-
-#include "auvnet/geometry/atomic_file.h"
+#include "auvnet/learn/archive_file.h"
+#include "auvnet/learn/error.h"
 #include "auvnet/synth/error.h"
 #include "auvnet/synth/generator_model.h"
 #include "auvnet/synth/morphable_model.h"
@@ -15,19 +13,9 @@ namespace auvnet::synth {
 
 void write_model_archive(torch::serialize::OutputArchive& archive, const fs::path& file, const std::string& what) {
   try {
-    // Into memory first: LibTorch's file writer reports a full disk from its destructor, which
-    // ends the process; an ofstream's failure is an exception write_atomically cleans up after.
-    std::ostringstream bytes;
-    archive.save_to(bytes);
-    const std::string contents = bytes.str();
-    geometry::write_atomically(file, [&](const fs::path& temporary) {
-      std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-      out.write(contents.data(), static_cast<std::streamsize>(contents.size()));
-      out.close();
-      if (!out) throw std::runtime_error("disk full or no permission?");
-    });
-  } catch (const std::exception& e) {
-    throw SynthError(file.string() + ": cannot write the " + what + " (" + e.what() + ")");
+    learn::write_archive(archive, file, what);
+  } catch (const learn::LearnError& e) {
+    throw SynthError(e.what());
   }
 }
 

@@ -27,8 +27,8 @@ PointTexels locate_points(const geometry::Mesh& aligned, const Eigen::MatrixXd& 
 
 std::string chart_image_name(int chart) { return "chart-" + std::to_string(chart) + ".png"; }
 
-AlignedShape align_shape(const SurfaceMapper& mapper, const ChartFrames& frames, const geometry::VoxelGrid& voxels,
-                         const geometry::Mesh& mesh, const TextureOptions& options) {
+AlignedUvs align_uvs(const SurfaceMapper& mapper, const ChartFrames& frames, const Eigen::VectorXf& code,
+                     const geometry::Mesh& mesh, const TextureOptions& options) {
   // The masker decides each face by its centre and normal (as the reference does).
   const Eigen::Index faces = mesh.F.rows();
   Eigen::MatrixXd centres(faces, 3), normals(faces, 3);
@@ -37,36 +37,49 @@ AlignedShape align_shape(const SurfaceMapper& mapper, const ChartFrames& frames,
     centres.row(f) = (mesh.V.row(mesh.F(f, 0)) + mesh.V.row(mesh.F(f, 1)) + mesh.V.row(mesh.F(f, 2))) / 3.0;
     normals.row(f) = geometry::surface_normal(mesh, f, middle, geometry::face_normal(mesh, f)).transpose();
   }
-  const Eigen::VectorXi face_chart = chart_of(mapper.map(voxels, centres, normals, Wanted::masks).masks);
-  const Eigen::MatrixXd vertex_uv = mapper.map(voxels, mesh.V, mesh.V, Wanted::uv).uv;
-  ChartUvs uvs = split_seams(mesh.F, face_chart, vertex_uv, frames);
-
-  AlignedShape shape;
+  AlignedUvs aligned;
+  aligned.face_chart = chart_of(mapper.map(code, centres, normals, Wanted::masks).masks);
+  const Eigen::MatrixXd vertex_uv = mapper.map(code, mesh.V, mesh.V, Wanted::uv).uv;
+  ChartUvs uvs = split_seams(mesh.F, aligned.face_chart, vertex_uv, frames);
   if (options.fold_free) {
     const int threads = options.threads > 0 ? options.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-    uvs = fold_free_charts(mesh.V, mesh.F, uvs.UV, uvs.FUV, face_chart, frames.charts(), options.untangle, threads,
-                           &shape.fold_free);
+    uvs = fold_free_charts(mesh.V, mesh.F, uvs.UV, uvs.FUV, aligned.face_chart, frames.charts(), options.untangle,
+                           threads, &aligned.fold_free);
   }
-  shape.charts.resize(frames.charts());
-  run_on_threads(frames.charts(),
-                 [&](int k) { shape.charts[k] = chart_texture(mesh, uvs.UV, uvs.FUV, face_chart, k, options); });
+  aligned.UV = std::move(uvs.UV);
+  aligned.FUV = std::move(uvs.FUV);
+  return aligned;
+}
 
+AlignedShape textured_shape(const geometry::Mesh& mesh, AlignedUvs uvs, std::vector<ChartTexture> charts) {
+  AlignedShape shape;
+  shape.charts = std::move(charts);
+  shape.fold_free = std::move(uvs.fold_free);
   geometry::Mesh& out = shape.mesh;
   out.V = mesh.V;
   out.F = mesh.F;
   out.N = mesh.N;
   out.FN = mesh.FN;
-  out.UV = uvs.UV;
-  out.FUV = uvs.FUV;
-  out.FM = face_chart;
-  for (int k = 0; k < frames.charts(); ++k) {
+  out.UV = std::move(uvs.UV);
+  out.FUV = std::move(uvs.FUV);
+  out.FM = std::move(uvs.face_chart);
+  for (size_t k = 0; k < shape.charts.size(); ++k) {
     geometry::Material material;
     material.name = "chart" + std::to_string(k);
     material.texture = shape.charts[k].rgba;
-    material.texture_path = chart_image_name(k);
+    material.texture_path = chart_image_name(static_cast<int>(k));
     out.materials.push_back(material);
   }
   return shape;
+}
+
+AlignedShape align_shape(const SurfaceMapper& mapper, const ChartFrames& frames, const geometry::VoxelGrid& voxels,
+                         const geometry::Mesh& mesh, const TextureOptions& options) {
+  AlignedUvs uvs = align_uvs(mapper, frames, mapper.code(voxels), mesh, options);
+  std::vector<ChartTexture> charts(frames.charts());
+  run_on_threads(frames.charts(),
+                 [&](int k) { charts[k] = chart_texture(mesh, uvs.UV, uvs.FUV, uvs.face_chart, k, options); });
+  return textured_shape(mesh, std::move(uvs), std::move(charts));
 }
 
 }  // namespace auvnet::texture

@@ -28,8 +28,9 @@ int SurfaceMapper::charts() const { return model_->trained.preset.model.charts()
 
 const std::filesystem::path& SurfaceMapper::dataset() const { return model_->trained.dataset; }
 
-SurfaceMaps SurfaceMapper::map(const geometry::VoxelGrid& voxels, const Eigen::MatrixXd& points,
-                               const Eigen::MatrixXd& normals, Wanted wanted) const {
+int SurfaceMapper::code_size() const { return model_->trained.preset.model.shape_code; }
+
+Eigen::VectorXf SurfaceMapper::code(const geometry::VoxelGrid& voxels) const {
   learn::AuvNet& net = model_->trained.model;
   const int64_t res = voxels.resolution;
   if (res != net->options.voxel_resolution) {
@@ -39,7 +40,19 @@ SurfaceMaps SurfaceMapper::map(const geometry::VoxelGrid& voxels, const Eigen::M
   torch::NoGradGuard no_grad;
   const torch::Tensor grid = torch::from_blob(const_cast<float*>(voxels.values.data()), {res, res, res, 5})
                                  .permute({3, 0, 1, 2}).contiguous();
-  const learn::ShapeCode code = net->encode(grid);
+  const torch::Tensor z = net->encode(grid).z.to(torch::kFloat32).contiguous().view({-1});
+  return Eigen::Map<const Eigen::VectorXf>(z.data_ptr<float>(), z.numel());
+}
+
+SurfaceMaps SurfaceMapper::map(const Eigen::VectorXf& code, const Eigen::MatrixXd& points,
+                               const Eigen::MatrixXd& normals, Wanted wanted) const {
+  learn::AuvNet& net = model_->trained.model;
+  if (code.size() != code_size()) {
+    throw TextureError("a shape code of " + std::to_string(code.size()) + " values; the run's model takes " +
+                       std::to_string(code_size()));
+  }
+  torch::NoGradGuard no_grad;
+  const torch::Tensor z = torch::from_blob(const_cast<float*>(code.data()), {code.size()}).clone();
   const Eigen::Index count = points.rows();
   const bool uv_wanted = wanted != Wanted::masks, masks_wanted = wanted != Wanted::uv;
   SurfaceMaps maps{Eigen::MatrixXd(uv_wanted ? count : 0, 2), Eigen::MatrixXf(masks_wanted ? count : 0, charts())};
@@ -51,12 +64,12 @@ SurfaceMaps SurfaceMapper::map(const geometry::VoxelGrid& voxels, const Eigen::M
     Rows p = points.middleRows(begin, n).cast<float>(), q = normals.middleRows(begin, n).cast<float>();
     const torch::Tensor tp = torch::from_blob(p.data(), {n, 3}), tn = torch::from_blob(q.data(), {n, 3});
     if (uv_wanted) {
-      const torch::Tensor uv = net->uv_mapper->forward(tp, code.z).to(torch::kFloat64).contiguous();
+      const torch::Tensor uv = net->uv_mapper->forward(tp, z).to(torch::kFloat64).contiguous();
       maps.uv.middleRows(begin, n) =
           Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, 2, Eigen::RowMajor>>(uv.data_ptr<double>(), n, 2);
     }
     if (masks_wanted) {
-      const torch::Tensor masks = net->masker->forward(tp, tn, code.z).to(torch::kFloat32).contiguous();
+      const torch::Tensor masks = net->masker->forward(tp, tn, z).to(torch::kFloat32).contiguous();
       maps.masks.middleRows(begin, n) =
           Eigen::Map<const Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(masks.data_ptr<float>(),
                                                                                                   n, charts());

@@ -46,9 +46,14 @@ std::string cameras_json(const std::vector<Camera>& cameras) {
 
 std::string file_text(const fs::path& file) {
   std::ifstream in(file, std::ios::binary);
+  if (!in) throw TextureError(file.string() + ": cannot read");
   std::ostringstream text;
   text << in.rdbuf();
   return text.str();
+}
+
+Eigen::Vector3d json_point(const nlohmann::json& value) {
+  return {value.at(0).get<double>(), value.at(1).get<double>(), value.at(2).get<double>()};
 }
 
 }  // namespace
@@ -58,6 +63,32 @@ std::string view_file_name(size_t index, size_t count) {
   std::string number = std::to_string(index);
   number.insert(0, digits > number.size() ? digits - number.size() : 0, '0');
   return "view_" + number + ".png";
+}
+
+std::vector<Camera> read_training_cameras(const fs::path& views) {
+  const fs::path file = views / "cameras.json";
+  if (!fs::is_regular_file(file)) throw TextureError(file.string() + ": no such file (render the views with auv-svr render)");
+  std::vector<Camera> cameras;
+  try {
+    const nlohmann::json list = nlohmann::json::parse(file_text(file)).at("cameras");
+    for (const nlohmann::json& entry : list) {
+      Camera camera;
+      camera.eye = json_point(entry.at("eye"));
+      camera.target = json_point(entry.at("target"));
+      camera.up = json_point(entry.at("up"));
+      camera.fov_degrees = entry.at("fov_degrees").get<double>();
+      camera.size = entry.at("size").get<int>();
+      if (entry.at("file").get<std::string>() != view_file_name(cameras.size(), list.size())) {
+        throw TextureError("camera " + std::to_string(cameras.size()) + " names another view file");
+      }
+      camera.projection();  // throws for a camera that cannot be
+      cameras.push_back(camera);
+    }
+  } catch (const std::exception& e) {  // nlohmann::json's errors, TextureError
+    throw TextureError(file.string() + ": not a list of cameras written by auv-svr render (" + e.what() + ")");
+  }
+  if (cameras.empty()) throw TextureError(file.string() + ": no cameras");
+  return cameras;
 }
 
 std::vector<RenderedShapeReport> write_training_views(const TrainingViewOptions& options,

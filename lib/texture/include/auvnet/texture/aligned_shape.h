@@ -30,6 +30,22 @@ struct AlignedShape {
 AlignedShape align_shape(const SurfaceMapper& mapper, const ChartFrames& frames, const geometry::VoxelGrid& voxels,
                          const geometry::Mesh& mesh, const TextureOptions& options);
 
+// The UV half of align_shape, for the shape with shape code `code` (SurfaceMapper::code, or one
+// predicted from an image): the chart of each face, the UVs split along chart seams in the
+// charts' images and, with options.fold_free, untangled.
+struct AlignedUvs {
+  Eigen::MatrixXd UV;
+  Eigen::MatrixXi FUV;
+  Eigen::VectorXi face_chart;
+  FoldFreeReport fold_free;
+};
+AlignedUvs align_uvs(const SurfaceMapper& mapper, const ChartFrames& frames, const Eigen::VectorXf& code,
+                     const geometry::Mesh& mesh, const TextureOptions& options);
+
+// `mesh` with `uvs` and one material per chart showing charts[K].rgba: align_shape's result for
+// chart images made elsewhere (charts[K].face may then be empty).
+AlignedShape textured_shape(const geometry::Mesh& mesh, AlignedUvs uvs, std::vector<ChartTexture> charts);
+
 // Where points on an aligned mesh land in its chart images: each point's chart (its face's) and
 // texture coordinate (its face's UVs at the point's barycentric coordinates).
 //   aligned  a mesh with UV, FUV and FM (align_shape's)

@@ -1,6 +1,7 @@
 #pragma once
 // A trained run applied to surfaces: which chart a surface point belongs to (the masker) and where
-// it lands in UV space (the UV mapper), for one shape at a time (its voxel grid gives its code).
+// it lands in UV space (the UV mapper), for one shape at a time (its voxel grid gives its code, or
+// the code comes from elsewhere: auv-svr predicts it from an image).
 #include <Eigen/Core>
 #include <filesystem>
 #include <memory>
@@ -28,10 +29,20 @@ class SurfaceMapper {
   int charts() const;
   const std::filesystem::path& dataset() const;  // the dataset the run was trained on
 
-  // The maps of points of one shape, encoded from its voxel grid.
+  int code_size() const;  // the shape code's width
+
+  // The encoder's shape code z of one shape, from its voxel grid.
+  Eigen::VectorXf code(const geometry::VoxelGrid& voxels) const;
+
+  // The maps of points of the shape with shape code `code` (code_size() values).
   //   points, normals  #P by 3 in the dataset's normalised frame, unit normals (unused for uv)
-  SurfaceMaps map(const geometry::VoxelGrid& voxels, const Eigen::MatrixXd& points, const Eigen::MatrixXd& normals,
+  SurfaceMaps map(const Eigen::VectorXf& code, const Eigen::MatrixXd& points, const Eigen::MatrixXd& normals,
                   Wanted wanted = Wanted::both) const;
+  // The same for a shape encoded from its voxel grid.
+  SurfaceMaps map(const geometry::VoxelGrid& voxels, const Eigen::MatrixXd& points, const Eigen::MatrixXd& normals,
+                  Wanted wanted = Wanted::both) const {
+    return map(code(voxels), points, normals, wanted);
+  }
 
  private:
   struct Model;

@@ -1,8 +1,9 @@
 #pragma once
-// Private to the learner: a checkpoint is a ZIP archive (LibTorch's format) whose members carry
-// CRC-32 checksums that LibTorch's reader, built without them, never compares. Checking them
-// ourselves turns a damaged checkpoint (a disk error, bytes overwritten) into a refusal instead
-// of NaN or silently wrong weights.
+// A checkpoint (and any other LibTorch archive: auv-synth's and auv-svr's model files) is a ZIP
+// archive whose members carry CRC-32 checksums that LibTorch's reader, built without them, never
+// compares. No Torch here: the fuzz tree builds this alone.
+// Checking them ourselves turns a damaged file (a disk error, bytes overwritten) into a refusal
+// instead of NaN or silently wrong weights.
 #include <cstdint>
 #include <filesystem>
 #include <string>

@@ -1,0 +1,21 @@
+#pragma once
+// Private to the SVR layer: what auv-svr predict writes and auv-svr eval measures, in memory.
+#include <Eigen/Core>
+#include <opencv2/core.hpp>
+#include <vector>
+
+#include "auvnet/geometry/mesh.h"
+#include "auvnet/svr/svr_model.h"
+#include "auvnet/texture/aligned_shape.h"
+
+namespace auvnet::svr {
+
+// The predicted shape of `code`: the implicit decoder's occupancy at the centres of a
+// resolution^3 grid, its 0.5 level set (empty when nothing is inside).
+geometry::Mesh predicted_mesh(const SvrModel& model, const Eigen::VectorXf& code, int resolution);
+
+// `mesh` with `charts` (CV_8UC4 RGBA, one per chart) on the UVs of `uvs`.
+texture::AlignedShape dressed_shape(const geometry::Mesh& mesh, const texture::AlignedUvs& uvs,
+                                    const std::vector<cv::Mat>& charts);
+
+}  // namespace auvnet::svr

@@ -1,0 +1,84 @@
+#include "auvnet/svr/reconstruct.h"
+
+#include "auvnet/common/stopwatch.h"
+#include "auvnet/geometry/dataset.h"
+#include "auvnet/geometry/error.h"
+#include "auvnet/geometry/preprocess.h"
+#include "auvnet/geometry/shape_mesh.h"
+#include "auvnet/svr/error.h"
+#include "auvnet/svr/input_image.h"
+#include "auvnet/svr/svr_model.h"
+#include "auvnet/texture/aligned_shape.h"
+#include "auvnet/texture/chart_frames.h"
+#include "auvnet/texture/error.h"
+#include "auvnet/texture/export_files.h"
+#include "auvnet/texture/surface_mapper.h"
+#include "predicted_shape.h"
+
+namespace fs = std::filesystem;
+
+namespace auvnet::svr {
+namespace {
+
+// The user's mesh in the run's normalised frame, and the transform that put it there.
+std::pair<geometry::Mesh, Eigen::Matrix4d> normalised_mesh(const ReconstructOptions& o, const fs::path& dataset,
+                                                           const std::function<void(const std::string&)>& say) {
+  const std::vector<geometry::ManifestEntry> entries = geometry::read_manifest(dataset);
+  if (entries.empty()) throw SvrError(dataset.string() + ": holds no shapes");
+  const geometry::PreprocessSettings settings =
+      geometry::PreprocessSettings::from_json(geometry::read_shape(dataset / entries.front().file).settings);
+  geometry::Mesh mesh = geometry::load_source_mesh(o.mesh, {}, [&](const std::string& w) { say(o.mesh.string() + ": " + w); });
+  const Eigen::Matrix4d transform = geometry::unit_cube_transform(mesh, o.source ? *o.source : settings.source, settings.target);
+  geometry::transform_mesh(mesh, transform);
+  return {mesh, transform};
+}
+
+}  // namespace
+
+ReconstructReport reconstruct(const ReconstructOptions& o, const std::function<void(const std::string&)>& message) {
+  auto say = [&](const std::string& text) {
+    if (message) message(text);
+  };
+  if (o.resolution < 8 || o.resolution > 512) throw SvrError("the occupancy resolution must be from 8 to 512");
+  ReconstructReport report;
+  Stopwatch clock;
+  try {
+    const SvrModel model = SvrModel::load(o.model);
+    const texture::SurfaceMapper mapper(o.run, o.threads);
+    if (model.layout().charts != mapper.charts() || model.layout().shape_code != mapper.code_size()) {
+      throw SvrError(o.model.string() + ": made for a run of " + std::to_string(model.layout().charts) + " charts and " +
+                     std::to_string(model.layout().shape_code) + "-value codes, not for " + o.run.string() + " (" +
+                     std::to_string(mapper.charts()) + " charts, " + std::to_string(mapper.code_size()) + ")");
+    }
+    const SvrPrediction prediction = model.predict(read_input_image(o.image, model.layout().image_size));
+    report.predict_seconds = clock.lap();
+
+    geometry::Mesh mesh;
+    Eigen::Matrix4d transform = Eigen::Matrix4d::Identity();
+    if (o.mesh.empty()) {
+      mesh = predicted_mesh(model, prediction.code, o.resolution);
+      if (mesh.F.rows() == 0) throw SvrError(o.image.string() + ": the predicted shape is empty (no occupancy above 0.5)");
+    } else {
+      std::tie(mesh, transform) = normalised_mesh(o, mapper.dataset(), say);
+    }
+    report.vertices = static_cast<long>(mesh.V.rows());
+    report.faces = static_cast<long>(mesh.F.rows());
+    report.mesh_seconds = clock.lap();
+
+    // The run's chart frames, so that UVs land where the run's (and so the predicted) images have them.
+    const texture::ChartFrames frames = texture::run_chart_frames(mapper, o.run);
+    const texture::AlignedShape shape =
+        dressed_shape(mesh, texture::align_uvs(mapper, frames, prediction.code, mesh, o.texture), prediction.charts);
+    report.map_seconds = clock.lap();
+    texture::write_aligned_shape(o.out, shape, o.mesh.empty() ? texture::ExportFrame::normalised : texture::ExportFrame::source,
+                                 transform);
+    report.write_seconds = clock.lap();
+  } catch (const texture::TextureError& e) {
+    throw SvrError(e.what());
+  } catch (const geometry::GeometryError& e) {
+    throw SvrError(e.what());
+  }
+  return report;
+}
+
+}  // namespace auvnet::svr
