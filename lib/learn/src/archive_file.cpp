@@ -16,6 +16,7 @@ void write_archive(torch::serialize::OutputArchive& archive, const fs::path& fil
   const fs::path temporary = file.parent_path() / ("." + file.filename().string() + ".tmp");
   std::error_code ignored;
   try {
+    if (!file.parent_path().empty()) fs::create_directories(file.parent_path());
     std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
     out.write(contents.data(), static_cast<std::streamsize>(contents.size()));
     out.close();
