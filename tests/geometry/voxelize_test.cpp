@@ -102,15 +102,42 @@ TEST(SolidOccupancy, AShellOnTheGridsBorderIsFilledToo) {
   EXPECT_EQ(std::count(solid.begin(), solid.end(), 1), 6 * 6 * 6);
 }
 
-TEST(SolidOccupancy, AShellWithAHoleLeaksAndKeepsOnlyItself) {
+TEST(SolidOccupancy, AShellWithAHoleIsFilledWithoutTheHoleLeaking) {
   const int res = 8;
   geo::VoxelGrid grid = box_shell(res, 2, 6);
   grid.values[((2 * res + 4) * res + 4) * geo::VoxelGrid::kChannels] = 0.0f;  // one voxel of the x = 2 face
   const std::vector<std::uint8_t> solid = geo::solid_occupancy(grid);
-  EXPECT_EQ(solid[(4 * res + 4) * res + 4], 0);  // the middle
-  EXPECT_EQ(solid[(2 * res + 4) * res + 4], 0);  // the hole
-  // The shell alone: 5^3 voxels less the 3^3 inside and the hole.
-  EXPECT_EQ(std::count(solid.begin(), solid.end(), 1), 5 * 5 * 5 - 3 * 3 * 3 - 1);
+  EXPECT_EQ(solid[(4 * res + 4) * res + 4], 1);  // the middle
+  EXPECT_EQ(solid[(2 * res + 4) * res + 4], 1);  // the hole
+  EXPECT_EQ(solid[(1 * res + 4) * res + 4], 0);  // just outside it
+  EXPECT_EQ(std::count(solid.begin(), solid.end(), 1), 5 * 5 * 5);
+}
+
+TEST(SolidOccupancy, ABoxWithAnOpenSideIsFilledAsACarWithoutAFloor) {
+  // The y = 2 face gone whole: inside, the surface still lies in five of the six directions.
+  const int res = 10;
+  geo::VoxelGrid grid = box_shell(res, 2, 7);
+  for (int x = 2; x <= 7; ++x) {
+    for (int z = 2; z <= 7; ++z) grid.values[((x * res + 2) * res + z) * geo::VoxelGrid::kChannels] = 0.0f;
+  }
+  const std::vector<std::uint8_t> solid = geo::solid_occupancy(grid);
+  EXPECT_EQ(solid[(4 * res + 4) * res + 4], 1);
+  EXPECT_EQ(solid[(4 * res + 3) * res + 5], 1);
+  EXPECT_EQ(solid[(4 * res + 1) * res + 4], 0);  // below the opening: the box is above it only
+  EXPECT_EQ(solid[(0 * res + 4) * res + 4], 0);
+}
+
+TEST(SolidOccupancy, AFlatPlateStaysAPlate) {
+  // Beside a plate the surface lies in one direction only: nothing next to it is filled.
+  const int res = 8;
+  geo::VoxelGrid grid = box_shell(res, 2, 6);
+  std::fill(grid.values.begin(), grid.values.end(), 0.0f);
+  for (int y = 2; y <= 6; ++y) {
+    for (int z = 2; z <= 6; ++z) grid.values[((4 * res + y) * res + z) * geo::VoxelGrid::kChannels] = 1.0f;
+  }
+  const std::vector<std::uint8_t> solid = geo::solid_occupancy(grid);
+  EXPECT_EQ(std::count(solid.begin(), solid.end(), 1), 25);
+  EXPECT_EQ(solid[(3 * res + 4) * res + 4], 0);
 }
 
 TEST(SolidOccupancy, VoxelsMeetingOnlyAlongAnEdgeStillCloseTheShell) {

@@ -39,6 +39,47 @@ VoxelGrid voxelize(const PointCloud& cloud, int resolution) {
   return grid;
 }
 
+namespace {
+
+// `mask` grown by its 6-neighbours; places beyond the grid count as `beyond`.
+std::vector<std::uint8_t> grown(const std::vector<std::uint8_t>& mask, int n, bool beyond) {
+  std::vector<std::uint8_t> out = mask;
+  const size_t strides[3] = {static_cast<size_t>(n) * n, static_cast<size_t>(n), 1};
+  for (size_t cell = 0; cell < mask.size(); ++cell) {
+    if (out[cell]) continue;
+    for (int axis = 0; axis < 3 && !out[cell]; ++axis) {
+      const int coordinate = static_cast<int>(cell / strides[axis] % n);
+      const bool below = coordinate > 0 ? mask[cell - strides[axis]] != 0 : beyond;
+      const bool above = coordinate < n - 1 ? mask[cell + strides[axis]] != 0 : beyond;
+      out[cell] = below || above;
+    }
+  }
+  return out;
+}
+
+// For each voxel, in how many of the six axis directions a voxel of `mask` lies at it or beyond it.
+std::vector<std::uint8_t> axis_hits(const std::vector<std::uint8_t>& mask, int n) {
+  std::vector<std::uint8_t> hits(mask.size(), 0);
+  const size_t strides[3] = {static_cast<size_t>(n) * n, static_cast<size_t>(n), 1};
+  for (int axis = 0; axis < 3; ++axis) {
+    const size_t stride = strides[axis];
+    for (size_t start = 0; start < mask.size(); ++start) {
+      if (start / stride % n != 0) continue;  // each line along the axis once, from its first voxel
+      bool seen_before = false, seen_after = false;
+      for (int k = 0; k < n; ++k) {
+        const size_t forward = start + k * stride, backward = start + (n - 1 - k) * stride;
+        seen_before = seen_before || mask[forward];
+        seen_after = seen_after || mask[backward];
+        hits[forward] += seen_before;
+        hits[backward] += seen_after;
+      }
+    }
+  }
+  return hits;
+}
+
+}  // namespace
+
 std::vector<std::uint8_t> solid_occupancy(const VoxelGrid& grid) {
   const int n = grid.resolution;
   const size_t cells = n > 0 ? static_cast<size_t>(n) * n * n : 0;
@@ -47,34 +88,16 @@ std::vector<std::uint8_t> solid_occupancy(const VoxelGrid& grid) {
                         " values, not resolution^3 * " + std::to_string(VoxelGrid::kChannels) + " for resolution " +
                         std::to_string(n));
   }
-  // Everything starts solid; the outside is carved away by a flood from the border's empty voxels,
-  // with an explicit stack (a 128^3 grid would overflow the call stack of a recursive one).
-  std::vector<std::uint8_t> solid(cells, 1);
-  std::vector<Eigen::Vector3i> stack;
-  auto carve = [&](const Eigen::Vector3i& v) {
-    const size_t cell = (static_cast<size_t>(v.x()) * n + v.y()) * n + v.z();
-    if (solid[cell] == 0 || grid.values[cell * VoxelGrid::kChannels] > 0.5f) return;  // done, or surface
-    solid[cell] = 0;
-    stack.push_back(v);
-  };
-  for (int x = 0; x < n; ++x) {
-    for (int y = 0; y < n; ++y) {
-      for (int z = 0; z < n; ++z) {
-        if (std::min({x, y, z}) == 0 || std::max({x, y, z}) == n - 1) carve({x, y, z});
-      }
-    }
-  }
-  while (!stack.empty()) {
-    const Eigen::Vector3i v = stack.back();
-    stack.pop_back();
-    for (int axis = 0; axis < 3; ++axis) {
-      for (int step : {-1, 1}) {
-        Eigen::Vector3i next = v;
-        next[axis] += step;
-        if (next[axis] >= 0 && next[axis] < n) carve(next);
-      }
-    }
-  }
+  std::vector<std::uint8_t> surface(cells);
+  for (size_t cell = 0; cell < cells; ++cell) surface[cell] = grid.values[cell * VoxelGrid::kChannels] > 0.5f;
+  // The shell thickened by a voxel first, so that no axis ray slips through a diagonal gap of a
+  // one-voxel-thin surface; the vote then fills what it encloses, and the erosion takes the
+  // thickening back off the outside.
+  const std::vector<std::uint8_t> hits = axis_hits(grown(surface, n, false), n);
+  std::vector<std::uint8_t> outside(cells);
+  for (size_t cell = 0; cell < cells; ++cell) outside[cell] = hits[cell] < kSolidMinHits;
+  std::vector<std::uint8_t> solid = grown(outside, n, true);
+  for (size_t cell = 0; cell < cells; ++cell) solid[cell] = !solid[cell] || surface[cell];
   return solid;
 }
 

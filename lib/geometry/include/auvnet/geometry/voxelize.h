@@ -26,13 +26,17 @@ Eigen::Vector3i voxel_of(const Eigen::Vector3f& point, int resolution);
 VoxelGrid voxelize(const PointCloud& cloud, int resolution);
 
 // The filled solid behind a grid of surface voxels: the inside/outside labels an occupancy network
-// trains on.
+// trains on. Real meshes are seldom closed (game cars lack floors, have open wheel arches and
+// windows), so a flood fill from outside would leak in and leave only the shell; instead a voxel is
+// inside when the surface lies on both sides of it along most axes: in at least kSolidMinHits of
+// the six axis directions (+x, -x, +y, ...) a voxel of the surface, thickened by one voxel, lies at
+// it or beyond it. A car open underneath, or at a window, still has the surface in the other five
+// directions; a concave place outside (under the body between the wheels) may be filled with it.
 //   grid  a VoxelGrid; a voxel is occupied where channel 0 is above 0.5
-// returns resolution^3 values, row-major as [x][y][z]: 1 for occupied voxels and for empty ones
-//   enclosed by them (not reachable from the grid's border through 6-connected empty voxels), 0
-//   elsewhere. A surface with a hole of even one missing voxel lets the outside in and gives just
-//   its shell (voxels that meet only along an edge or at a corner still close it).
+// returns resolution^3 values, row-major as [x][y][z]: 1 for occupied voxels and for the voxels
+//   the vote puts inside, less the one-voxel layer the thickening added outside, 0 elsewhere.
 // Throws GeometryError when grid.values.size() != resolution^3 * kChannels.
+constexpr int kSolidMinHits = 4;
 std::vector<std::uint8_t> solid_occupancy(const VoxelGrid& grid);
 
 }  // namespace auvnet::geometry
