@@ -126,8 +126,8 @@ int main(int argc, char** argv) {
                                                   "widths, 512 px charts)")->capture_default_str();
   train_command->add_option("--epochs", t.training.epochs, "Passes over every (shape, view) pair")->capture_default_str();
   train_command->add_option("--batch", t.training.batch, "Views per step")->capture_default_str();
-  train_command->add_option("--learning-rate", t.training.learning_rate, "Adam's step for the image encoder and texture "
-                                                                              "decoder")->capture_default_str();
+  train_command->add_option("--learning-rate", t.training.learning_rate,
+                            "Adam's step for the image encoder and texture decoder")->capture_default_str();
   train_command->add_option("--implicit-learning-rate", t.training.implicit_learning_rate,
                             "Adam's step for the implicit (occupancy) decoder")->capture_default_str();
   train_command->add_option("--implicit-steps", t.training.implicit_steps,
