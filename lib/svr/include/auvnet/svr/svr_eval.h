@@ -41,7 +41,7 @@ struct SvrCase {  // one input view of one shape
   std::string nearest;   // the baseline's training shape
   SvrViewScore same, other;                    // the prediction: from the input's camera; mean over the others
   SvrViewScore baseline_same, baseline_other;  // the baseline, alike
-  double chamfer = 0;                          // eval/view_metrics.h's chamfer_distance, unit-cube units
+  double chamfer = 0;  // eval/view_metrics.h's chamfer_distance, unit-cube units; infinite for an empty prediction
   std::vector<cv::Mat> sheet;  // BGRA: the input, then the prediction and the truth from two other cameras
 };
 
