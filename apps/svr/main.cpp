@@ -12,7 +12,6 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "auvnet/geometry/atomic_file.h"
-
 #include "auvnet/svr/reconstruct.h"
 #include "auvnet/svr/svr_eval.h"
 #include "auvnet/svr/svr_model.h"

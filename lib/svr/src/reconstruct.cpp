@@ -2,7 +2,6 @@
 
 #include "auvnet/common/stopwatch.h"
 #include "auvnet/geometry/dataset.h"
-#include "auvnet/geometry/error.h"
 #include "auvnet/geometry/preprocess.h"
 #include "auvnet/geometry/shape_mesh.h"
 #include "auvnet/svr/error.h"
@@ -10,9 +9,9 @@
 #include "auvnet/svr/svr_model.h"
 #include "auvnet/texture/aligned_shape.h"
 #include "auvnet/texture/chart_frames.h"
-#include "auvnet/texture/error.h"
 #include "auvnet/texture/export_files.h"
 #include "auvnet/texture/surface_mapper.h"
+#include "lower_errors.h"
 #include "predicted_shape.h"
 
 namespace fs = std::filesystem;
@@ -39,17 +38,13 @@ ReconstructReport reconstruct(const ReconstructOptions& o, const std::function<v
   auto say = [&](const std::string& text) {
     if (message) message(text);
   };
-  if (o.resolution < 8 || o.resolution > 512) throw SvrError("the occupancy resolution must be from 8 to 512");
-  ReconstructReport report;
-  Stopwatch clock;
-  try {
+  check_occupancy_resolution(o.resolution);
+  return rethrown_as_svr_error([&] {
+    ReconstructReport report;
+    Stopwatch clock;
     const SvrModel model = SvrModel::load(o.model);
     const texture::SurfaceMapper mapper(o.run, o.threads);
-    if (model.layout().charts != mapper.charts() || model.layout().shape_code != mapper.code_size()) {
-      throw SvrError(o.model.string() + ": made for a run of " + std::to_string(model.layout().charts) + " charts and " +
-                     std::to_string(model.layout().shape_code) + "-value codes, not for " + o.run.string() + " (" +
-                     std::to_string(mapper.charts()) + " charts, " + std::to_string(mapper.code_size()) + ")");
-    }
+    check_model_fits_run(model, o.model, mapper, o.run);
     const SvrPrediction prediction = model.predict(read_input_image(o.image, model.layout().image_size));
     report.predict_seconds = clock.lap();
 
@@ -73,12 +68,8 @@ ReconstructReport reconstruct(const ReconstructOptions& o, const std::function<v
     texture::write_aligned_shape(o.out, shape, o.mesh.empty() ? texture::ExportFrame::normalised : texture::ExportFrame::source,
                                  transform);
     report.write_seconds = clock.lap();
-  } catch (const texture::TextureError& e) {
-    throw SvrError(e.what());
-  } catch (const geometry::GeometryError& e) {
-    throw SvrError(e.what());
-  }
-  return report;
+    return report;
+  });
 }
 
 }  // namespace auvnet::svr

@@ -9,23 +9,20 @@
 #include <map>
 
 #include "auvnet/common/names.h"
-#include "auvnet/eval/error.h"
 #include "auvnet/eval/view_metrics.h"
 #include "auvnet/geometry/dataset.h"
-#include "auvnet/geometry/error.h"
 #include "auvnet/geometry/sample.h"
 #include "auvnet/geometry/shape_mesh.h"
 #include "auvnet/svr/error.h"
 #include "auvnet/svr/input_image.h"
 #include "auvnet/svr/svr_model.h"
 #include "auvnet/svr/training_set.h"
-#include "auvnet/synth/error.h"
 #include "auvnet/synth/features.h"
 #include "auvnet/texture/aligned_shape.h"
 #include "auvnet/texture/chart_frames.h"
-#include "auvnet/texture/error.h"
 #include "auvnet/texture/render.h"
 #include "auvnet/texture/training_views.h"
+#include "lower_errors.h"
 #include "predicted_shape.h"
 
 namespace fs = std::filesystem;
@@ -191,13 +188,11 @@ SvrCase measure(Evaluation& e, const std::string& name, int input, const geometr
 }  // namespace
 
 std::vector<SvrCase> evaluate_svr(const SvrEvalOptions& o, const std::function<void(const std::string&)>& message) {
-  if (o.resolution < 8 || o.resolution > 512) throw SvrError("the occupancy resolution must be from 8 to 512");
+  check_occupancy_resolution(o.resolution);
   if (o.chamfer_points < 1) throw SvrError("the Chamfer distance needs at least one point per surface");
-  try {
+  return rethrown_as_svr_error([&] {
     Evaluation e(o);
-    if (e.model.layout().charts != e.mapper.charts() || e.model.layout().shape_code != e.mapper.code_size()) {
-      throw SvrError(o.model.string() + ": made for another run than " + o.run.string() + " (its charts or code width differ)");
-    }
+    check_model_fits_run(e.model, o.model, e.mapper, o.run);
     for (int input : o.inputs) {
       if (input < 0 || input >= static_cast<int>(e.cameras.size())) {
         throw SvrError("input camera " + std::to_string(input) + " is not one of the " + std::to_string(e.cameras.size()) +
@@ -231,15 +226,7 @@ std::vector<SvrCase> evaluate_svr(const SvrEvalOptions& o, const std::function<v
       }
     }
     return cases;
-  } catch (const texture::TextureError& e) {
-    throw SvrError(e.what());
-  } catch (const geometry::GeometryError& e) {
-    throw SvrError(e.what());
-  } catch (const eval::EvalError& e) {
-    throw SvrError(e.what());
-  } catch (const synth::SynthError& e) {
-    throw SvrError(e.what());
-  }
+  });
 }
 
 std::string svr_markdown(const std::vector<SvrCase>& cases) {

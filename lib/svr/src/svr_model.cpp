@@ -7,8 +7,8 @@
 #include "auvnet/common/stopwatch.h"
 #include "auvnet/learn/archive_file.h"
 #include "auvnet/learn/zip_checksums.h"
-#include "auvnet/learn/error.h"
 #include "auvnet/svr/error.h"
+#include "lower_errors.h"
 
 namespace fs = std::filesystem;
 namespace F = torch::nn::functional;
@@ -17,10 +17,16 @@ namespace auvnet::svr {
 
 struct SvrModel::Networks {
   explicit Networks(const SvrLayout& l) : layout(l), encoder(l), decoder(l), implicit(l) {}
-  void eval() {
-    encoder->eval();
-    decoder->eval();
-    implicit->eval();
+  // Training mode (batch norm on the batch's statistics) or not, for all three.
+  void train(bool on) {
+    encoder->train(on);
+    decoder->train(on);
+    implicit->train(on);
+  }
+  void to(const torch::Device& device) {
+    encoder->to(device);
+    decoder->to(device);
+    implicit->to(device);
   }
   SvrLayout layout;
   std::vector<std::string> shapes;
@@ -105,9 +111,7 @@ SvrModel SvrModel::train(const SvrTrainingSet& set, SvrLayout layout, const SvrT
   networks->shapes = set.names;
   Networks& net = *networks;
   const torch::Device device = options.device;
-  net.encoder->to(device);
-  net.decoder->to(device);
-  net.implicit->to(device);
+  net.to(device);
   std::vector<torch::Tensor> image_parameters = net.encoder->parameters();
   for (const torch::Tensor& p : net.decoder->parameters()) image_parameters.push_back(p);
   torch::optim::Adam image_optimiser(image_parameters, torch::optim::AdamOptions(options.learning_rate));
@@ -125,9 +129,7 @@ SvrModel SvrModel::train(const SvrTrainingSet& set, SvrLayout layout, const SvrT
   const int64_t shapes_per_step = std::min<int64_t>(options.batch, n);
   for (int epoch = 1; epoch <= options.epochs; ++epoch) {
     Stopwatch clock;
-    net.encoder->train();
-    net.decoder->train();
-    net.implicit->train();
+    net.train(true);
     double code_sum = 0, texture_sum = 0, occupancy_sum = 0;
     const torch::Tensor order = torch::randperm(pairs, generator, torch::kLong);
     for (int64_t step = 0; step < steps; ++step) {
@@ -164,10 +166,8 @@ SvrModel SvrModel::train(const SvrTrainingSet& set, SvrLayout layout, const SvrT
     }
     if (on_epoch) on_epoch(report);
   }
-  net.encoder->to(torch::kCPU);
-  net.decoder->to(torch::kCPU);
-  net.implicit->to(torch::kCPU);
-  net.eval();
+  net.to(torch::kCPU);
+  net.train(false);
   return SvrModel(std::move(networks));
 }
 
@@ -192,20 +192,12 @@ void SvrModel::save(const fs::path& file) const {
   archive.write("encoder", encoder);
   archive.write("decoder", decoder);
   archive.write("implicit", implicit);
-  try {
-    learn::write_archive(archive, file, "SVR model");
-  } catch (const learn::LearnError& e) {
-    throw SvrError(e.what());
-  }
+  rethrown_as_svr_error([&] { learn::write_archive(archive, file, "SVR model"); });
 }
 
 SvrModel SvrModel::load(const fs::path& file) {
   if (!fs::is_regular_file(file)) throw SvrError(file.string() + ": no such SVR model file");
-  try {
-    learn::verify_zip_checksums(file);
-  } catch (const learn::LearnError& e) {
-    throw SvrError(e.what());
-  }
+  rethrown_as_svr_error([&] { learn::verify_zip_checksums(file); });
   try {
     torch::serialize::InputArchive archive, encoder, decoder, implicit;
     archive.load_from(file.string(), torch::kCPU);
@@ -241,7 +233,7 @@ SvrModel SvrModel::load(const fs::path& file) {
     networks->encoder->load(encoder);
     networks->decoder->load(decoder);
     networks->implicit->load(implicit);
-    networks->eval();
+    networks->train(false);
     return SvrModel(std::move(networks));
   } catch (const c10::Error& e) {
     throw SvrError(file.string() + ": not a readable SVR model (" + e.what_without_backtrace() + ")");

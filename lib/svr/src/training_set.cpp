@@ -5,14 +5,13 @@
 
 #include "auvnet/common/names.h"
 #include "auvnet/geometry/dataset.h"
-#include "auvnet/geometry/error.h"
 #include "auvnet/geometry/voxelize.h"
 #include "auvnet/svr/error.h"
 #include "auvnet/svr/input_image.h"
 #include "auvnet/texture/aligned_shape.h"
-#include "auvnet/texture/error.h"
 #include "auvnet/texture/surface_mapper.h"
 #include "auvnet/texture/training_views.h"
+#include "lower_errors.h"
 
 namespace fs = std::filesystem;
 
@@ -62,7 +61,7 @@ cv::Mat read_chart_image(const fs::path& file, int size) {
 
 SvrTrainingSet read_training_set(const TrainingSetOptions& options,
                                  const std::function<void(const std::string&)>& message) {
-  try {
+  return rethrown_as_svr_error([&] {
     const texture::SurfaceMapper mapper(options.run, options.threads);
     const fs::path dataset = mapper.dataset();
     const std::vector<texture::Camera> cameras = texture::read_training_cameras(options.views);
@@ -117,11 +116,7 @@ SvrTrainingSet read_training_set(const TrainingSetOptions& options,
     set.solids = torch::stack(solids);
     set.surface = torch::stack(surfaces);
     return set;
-  } catch (const texture::TextureError& e) {
-    throw SvrError(e.what());
-  } catch (const geometry::GeometryError& e) {
-    throw SvrError(e.what());
-  }
+  });
 }
 
 }  // namespace auvnet::svr

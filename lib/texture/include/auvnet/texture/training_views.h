@@ -39,17 +39,17 @@ struct TrainingViewCallbacks {
 // as count - 1 needs.
 std::string view_file_name(size_t index, size_t count);
 
+// The cameras of a views folder, as write_training_views wrote them into VIEWS/cameras.json (camera
+// K's view of shape NAME is VIEWS/NAME/view_file_name(K, count)). Throws TextureError naming the
+// file when it is missing, unreadable or not such a list.
+std::vector<Camera> read_training_cameras(const std::filesystem::path& views);
+
 // Writes OUT/cameras.json, then each shape's folder whole (a folder renamed into place, like an
 // export's); a shape that fails is reported (its `failure` set) and the others still rendered.
 // `on_shape` is called for every shape. Temporary folders of a killed run in `out` are removed
 // first. Throws TextureError before any shape is rendered for no cameras or a bad one, an
 // unreadable dataset, an unknown shape name, or an OUT/cameras.json of other cameras (the views in
 // one folder all come from the same cameras).
-// The cameras of a views folder, as write_training_views wrote them into VIEWS/cameras.json (camera
-// K's view of shape NAME is VIEWS/NAME/view_file_name(K, count)). Throws TextureError naming the
-// file when it is missing, unreadable or not such a list.
-std::vector<Camera> read_training_cameras(const std::filesystem::path& views);
-
 std::vector<RenderedShapeReport> write_training_views(const TrainingViewOptions& options,
                                                       const TrainingViewCallbacks& callbacks);
 
