@@ -9,6 +9,7 @@ add_library(auvnet_learn SHARED
   src/cpu_allocator.cpp
   src/data_parallel.cpp
   src/encoder.cpp
+  src/frequency_encoding.cpp
   src/linear.cpp
   src/losses.cpp
   src/masker.cpp
@@ -25,7 +26,6 @@ add_library(auvnet_learn SHARED
   src/align2d/align_net.cpp
   src/align2d/align_trainer.cpp
   src/align2d/alignment_error.cpp
-  src/align2d/frequency_encoding.cpp
   src/align2d/image_encoder.cpp
 )
 add_library(auvnet::learn ALIAS auvnet_learn)

@@ -1,4 +1,4 @@
-#include "auvnet/learn/align2d/frequency_encoding.h"
+#include "auvnet/learn/frequency_encoding.h"
 
 #include <gtest/gtest.h>
 
@@ -12,8 +12,8 @@ namespace align2d = auvnet::learn::align2d;
 
 TEST(Align2dFrequencies, OpenBandsAreSinesAndCosinesOfDoublingFrequency) {
   const torch::Tensor uv = torch::tensor({{0.25f, -0.5f}, {0.1f, 0.9f}});
-  const torch::Tensor e = align2d::encode_frequencies(uv, 3, 3);
-  ASSERT_EQ(e.size(1), align2d::encoded_size(3));
+  const torch::Tensor e = auvnet::learn::encode_frequencies(uv, 3, 3);
+  ASSERT_EQ(e.size(1), auvnet::learn::encoded_size(3));
   EXPECT_TRUE(torch::equal(e.slice(1, 0, 2), uv));
   for (int k = 0; k < 3; ++k) {
     for (int row = 0; row < 2; ++row) {
@@ -28,12 +28,12 @@ TEST(Align2dFrequencies, OpenBandsAreSinesAndCosinesOfDoublingFrequency) {
 
 TEST(Align2dFrequencies, BandsOpenOneAfterTheOther) {
   const torch::Tensor uv = torch::tensor({{0.3f, 0.7f}});
-  const torch::Tensor full = align2d::encode_frequencies(uv, 3, 3);
-  const torch::Tensor closed = align2d::encode_frequencies(uv, 3, 0);
+  const torch::Tensor full = auvnet::learn::encode_frequencies(uv, 3, 3);
+  const torch::Tensor closed = auvnet::learn::encode_frequencies(uv, 3, 0);
   EXPECT_TRUE(torch::equal(closed.slice(1, 0, 2), uv));
   EXPECT_TRUE(torch::all(closed.slice(1, 2) == 0).item<bool>());
   // 1.5 bands: the first fully open, the second at the window's middle (weight 1/2), the third shut.
-  const torch::Tensor half = align2d::encode_frequencies(uv, 3, 1.5);
+  const torch::Tensor half = auvnet::learn::encode_frequencies(uv, 3, 1.5);
   EXPECT_TRUE(torch::allclose(half.slice(1, 2, 6), full.slice(1, 2, 6)));
   EXPECT_TRUE(torch::allclose(half.slice(1, 6, 10), 0.5 * full.slice(1, 6, 10)));
   EXPECT_TRUE(torch::all(half.slice(1, 10) == 0).item<bool>());

@@ -80,3 +80,22 @@ TEST(Model, InconsistentSizesAreRejected) {
   options = auvnet::test::tiny_model(18);                    // 18 is not a multiple of 2^2
   EXPECT_THROW({ learn::AuvNet net(options); }, learn::LearnError);
 }
+
+TEST(Model, GeneratorsReadTheFrequencyBandsOfUv) {
+  torch::manual_seed(2);
+  learn::ModelOptions options = auvnet::test::tiny_model(16);
+  options.generator_octaves = 3;
+  learn::AuvNet net(options);
+  EXPECT_EQ(net->band_progress(), 3);  // all open unless a schedule says otherwise
+  const learn::ShapeCode code = net->encode(torch::rand({5, 16, 16, 16}));
+  const torch::Tensor points = torch::rand({50, 3}) - 0.5, normals = torch::randn({50, 3});
+  const learn::AuvNetOutput out = net->forward(code, points, normals);
+  EXPECT_TRUE(torch::equal(out.channels[0], net->render_chart(0, out.uv, code)));
+  // Shutting the bands changes every chart's output but not the map: the generators read them.
+  net->set_band_progress(0);
+  const learn::AuvNetOutput shut = net->forward(code, points, normals);
+  EXPECT_TRUE(torch::equal(shut.uv, out.uv));
+  for (size_t k = 0; k < 2; ++k) EXPECT_FALSE(torch::allclose(shut.channels[k], out.channels[k])) << "chart " << k;
+  options.generator_octaves = 17;
+  EXPECT_THROW(learn::AuvNet{options}, learn::LearnError);
+}

@@ -64,6 +64,13 @@ TEST(PresetFile, ReadsEveryTable) {
   ASSERT_EQ(p.schedule.stages.size(), 1u);
   EXPECT_EQ(p.schedule.stages[0].prior_epochs, 1);
   EXPECT_DOUBLE_EQ(p.schedule.stages[0].weights.xyz, 10);
+  EXPECT_EQ(p.model.generator_octaves, 0);  // not given: uv alone, as the paper
+  EXPECT_EQ(p.schedule.stages[0].bands, 1);
+  const learn::LearnPreset banded = learn::parse_learn_preset(
+      replaced(replaced(kValid, "[model]", "[model]\ngenerator_octaves = 6"), "prior_epochs = 1", "prior_epochs = 1\nbands = 0.5"),
+      "test.toml");
+  EXPECT_EQ(banded.model.generator_octaves, 6);
+  EXPECT_DOUBLE_EQ(banded.schedule.stages[0].bands, 0.5);
 }
 
 // "auto" is bf16 exactly where the CPU multiplies bf16 in hardware, as the kernel reports it.
@@ -91,6 +98,8 @@ TEST(PresetFile, WrongKeysAndValuesAreNamed) {
       {replaced(kValid, "[training]", "[traning]"), "'traning'"},
       {replaced(kValid, "[training]", "[training]\nprecision = \"fp8\""), "expected fp32, bf16, fp16 or auto"},
       {replaced(kValid, "[[stages]]", "[[stage]]"), "'stage'"},
+      {replaced(kValid, "[model]", "[model]\ngenerator_octaves = 17"), "generator_octaves must be 0 to 16"},
+      {replaced(kValid, "prior_epochs = 1", "prior_epochs = 1\nbands = 2"), "bands must be 0 to 1"},
       {replaced(kValid, "[{ width = 64, bases = 8 }, ", "["), "2 generators"},
       {"[model\n", "test.toml:1"}};
   for (const auto& [text, expected] : cases) {

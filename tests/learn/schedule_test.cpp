@@ -66,3 +66,18 @@ TEST(Schedule, EndsOfStages) {
   EXPECT_TRUE(s.ends_stage(199));
   EXPECT_FALSE(s.ends_stage(0));
 }
+
+TEST(Schedule, TheBandsOpenEvenlyOverTheirStage) {
+  learn::Schedule s{{{2, {}, -1}, {4, {}, -1}, {3, {}, -1}}};
+  s.stages[0].bands = 0;  // shut through the first stage, open over the second, open in the third
+  EXPECT_EQ(s.bands_at(0), 0);
+  EXPECT_EQ(s.bands_at(1), 0);
+  EXPECT_DOUBLE_EQ(s.bands_at(2), 0.25);
+  EXPECT_DOUBLE_EQ(s.bands_at(4), 0.75);
+  EXPECT_EQ(s.bands_at(5), 1);
+  EXPECT_EQ(s.bands_at(8), 1);
+  EXPECT_EQ(s.scaled(2).bands_at(7), 0.5);  // a scaled stage opens them over its scaled epochs (4 of 8)
+  EXPECT_EQ(shapenet_cars().bands_at(0), 1);  // not given: open from the start
+  s.stages[1].bands = 1.5;
+  EXPECT_THROW(s.validate(), learn::LearnError);
+}

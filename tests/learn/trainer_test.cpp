@@ -188,3 +188,16 @@ TEST(Trainer, LeavesTheCpuAllocatorToTheProgram) {
   learn::use_caching_cpu_allocator();  // the opt-in does switch it
   EXPECT_NE(c10::GetCPUAllocator(), before);
 }
+
+TEST(Trainer, OpensTheGeneratorsBandsAsTheScheduleSays) {
+  learn::ModelOptions model = auvnet::test::tiny_model(16);
+  model.generator_octaves = 4;
+  learn::Schedule schedule{{{1, {1, 0.5, 10, 10, 1}, -1}, {2, {1, 0.5, 1, 1, 0}, -1}}};
+  schedule.stages[0].bands = 0;
+  learn::Trainer trainer(model, fast_options(), schedule, two_shapes(), torch::kCPU);
+  std::vector<double> open;  // bands open in each epoch, seen at its end
+  learn::TrainCallbacks callbacks;
+  callbacks.on_epoch = [&](const learn::EpochReport&) { open.push_back(trainer.model()->band_progress()); };
+  ASSERT_TRUE(trainer.train(callbacks));
+  EXPECT_EQ(open, (std::vector<double>{0, 2, 4}));
+}

@@ -1,14 +1,17 @@
 #include "auvnet/learn/auv_net.h"
 
+#include "auvnet/learn/frequency_encoding.h"
+
 namespace auvnet::learn {
 
-AuvNetImpl::AuvNetImpl(const ModelOptions& model_options) : options(model_options) {
+AuvNetImpl::AuvNetImpl(const ModelOptions& model_options)
+    : options(model_options), band_progress_(model_options.generator_octaves) {
   options.validate();
   encoder = register_module("encoder", Encoder(options));
   uv_mapper = register_module("uv_mapper", UvMapper(options));
   masker = register_module("masker", Masker(options));
   for (size_t k = 0; k < options.generators.size(); ++k) {
-    generators.push_back(register_module("generator" + std::to_string(k), BasisGenerator(options.generators[k])));
+    generators.push_back(register_module("generator" + std::to_string(k), BasisGenerator(options.generators[k], encoded_size(options.generator_octaves))));
   }
 }
 
@@ -28,9 +31,15 @@ AuvNetOutput AuvNetImpl::forward(const ShapeCode& code, const torch::Tensor& poi
   out.uv = uv_mapper->forward(points, code.z);
   out.masks = masker->forward(points, normals, code.z);
   for (size_t k = 0; k < generators.size(); ++k) {
-    out.channels.push_back(generators[k]->render(out.uv, generator_coefficients(code, static_cast<int>(k))));
+    out.channels.push_back(render_chart(static_cast<int>(k), out.uv, code));
   }
   return out;
+}
+
+torch::Tensor AuvNetImpl::render_chart(int k, const torch::Tensor& uv, const ShapeCode& code) {
+  const int octaves = options.generator_octaves;
+  const torch::Tensor input = octaves == 0 ? uv : encode_frequencies(uv, octaves, band_progress_);
+  return generators[static_cast<size_t>(k)]->render(input, generator_coefficients(code, k));
 }
 
 }  // namespace auvnet::learn

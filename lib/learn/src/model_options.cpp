@@ -45,6 +45,7 @@ void ModelOptions::validate() const {
   require(uv_mapper_width > 0 && uv_mapper_layers > 0, "the UV mapper needs a positive width and layer count");
   require(masker_width > 0 && masker_layers > 0, "the masker needs a positive width and layer count");
   for (const GeneratorOptions& g : generators) require(g.width > 0 && g.bases > 0, "generator width and bases must be positive");
+  require(generator_octaves >= 0 && generator_octaves <= 16, "generator_octaves must be 0 to 16");
   if (masker == MaskerKind::two_charts) require(generators.size() == 2, "a two-chart masker needs exactly 2 generators");
   if (masker == MaskerKind::chair) require(generators.size() == 4, "the chair masker needs exactly 4 generators");
   if (masker == MaskerKind::softmax) require(generators.size() >= 2, "a softmax masker needs at least 2 generators");

@@ -34,6 +34,16 @@ LossWeights Schedule::weights_at(int epoch) const {
   throw LearnError("epoch " + std::to_string(epoch) + " is past the end of the schedule");
 }
 
+double Schedule::bands_at(int epoch) const {
+  double before = stages.empty() ? 1 : stages.front().bands;
+  for (const Stage& s : stages) {
+    if (epoch < s.epochs) return before + (s.bands - before) * (epoch + 1) / s.epochs;
+    epoch -= s.epochs;
+    before = s.bands;
+  }
+  return before;
+}
+
 Schedule Schedule::scaled(double f) const {
   if (!(f > 0)) throw LearnError("the epochs scale must be positive");
   Schedule out = *this;
@@ -73,6 +83,7 @@ void Schedule::validate() const {
     const std::string where = "stage " + std::to_string(s + 1) + ": ";
     if (st.epochs < 1) throw LearnError(where + "epochs must be at least 1");
     if (st.prior_epochs > st.epochs) throw LearnError(where + "prior_epochs exceeds the stage's epochs");
+    if (!(st.bands >= 0 && st.bands <= 1)) throw LearnError(where + "bands must be 0 to 1");
     const LossWeights& w = st.weights;
     for (double v : {w.color, w.normal, w.xyz, w.smooth, w.prior, w.fold}) {
       if (!(v >= 0) || !std::isfinite(v)) throw LearnError(where + "loss weights must be finite and non-negative");

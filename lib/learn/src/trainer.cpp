@@ -194,6 +194,7 @@ bool Trainer::train(const TrainCallbacks& callbacks) {
   const int steps = steps_per_epoch(), group = shapes_per_update(), shapes = static_cast<int>(shapes_.size());
   while (!finished()) {
     const LossWeights weights = schedule_.weights_at(epoch_);
+    model_->set_band_progress(model_->options.generator_octaves * schedule_.bands_at(epoch_));
     const std::vector<size_t> order = shape_order(epoch_);
     while (step_ < steps) {
       bool stop = callbacks.should_stop && callbacks.should_stop();

@@ -106,7 +106,7 @@ const toml::table& as_table(const toml::node& node, const std::string& where, co
 
 void read_model(const TableReader& t, ModelOptions& m) {
   t.allow({"voxel_resolution", "encoder_channels", "encoder_features", "shape_code", "uv_mapper_width",
-           "uv_mapper_layers", "masker", "masker_width", "masker_layers", "generators"});
+           "uv_mapper_layers", "masker", "masker_width", "masker_layers", "generators", "generator_octaves"});
   t.integer("voxel_resolution", m.voxel_resolution, 1);
   t.integers("encoder_channels", m.encoder_channels);
   t.integer("encoder_features", m.encoder_features, 1);
@@ -115,6 +115,7 @@ void read_model(const TableReader& t, ModelOptions& m) {
   t.integer("uv_mapper_layers", m.uv_mapper_layers, 1);
   t.integer("masker_width", m.masker_width, 1);
   t.integer("masker_layers", m.masker_layers, 1);
+  t.integer("generator_octaves", m.generator_octaves, 0);
   std::string masker = masker_name(m.masker);
   t.text("masker", masker);
   if (!masker_from_name(masker, &m.masker)) t.fail("'masker' must be \"two-charts\", \"chair\" or \"softmax\"");
@@ -156,10 +157,11 @@ void read_training(const TableReader& t, TrainingOptions& o) {
 }
 
 Stage read_stage(const TableReader& t) {
-  t.allow({"epochs", "weights", "prior_epochs"});
+  t.allow({"epochs", "weights", "prior_epochs", "bands"});
   Stage stage;
   t.integer("epochs", stage.epochs, 1);
   t.integer("prior_epochs", stage.prior_epochs, 0);
+  t.number("bands", stage.bands);
   const toml::table* weights = t.table("weights");
   if (weights == nullptr) t.fail("needs 'weights'");
   const TableReader w(*weights, "weights", t.file());

@@ -83,7 +83,7 @@ void write_previews(AuvNet& model, const std::vector<TrainingShape>& shapes, con
     cv::Mat sheet(4 * cell + 3 * kGap, columns * cell + (columns - 1) * kGap, CV_8UC3, cv::Scalar(255, 255, 255));
     for (int c = 0; c < columns; ++c) {
       const torch::Tensor painted =
-          model->generators[static_cast<size_t>(k)]->render(grid_uv, model->generator_coefficients(views[static_cast<size_t>(c)].code, k)).to(torch::kCPU);
+          model->render_chart(k, grid_uv, views[static_cast<size_t>(c)].code).to(torch::kCPU);
       const cv::Mat panels[4] = {to_image(painted.slice(1, 0, 3), cell), to_image(painted.slice(1, 3, 6), cell),
                                  to_image(painted.slice(1, 6, 9), cell), scatter(views[static_cast<size_t>(c)], k, lo, span, cell)};
       for (int r = 0; r < 4; ++r) panels[r].copyTo(sheet(cv::Rect(c * (cell + kGap), r * (cell + kGap), cell, cell)));

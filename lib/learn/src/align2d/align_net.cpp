@@ -2,7 +2,7 @@
 
 #include <string>
 
-#include "auvnet/learn/align2d/frequency_encoding.h"
+#include "auvnet/learn/frequency_encoding.h"
 #include "auvnet/learn/error.h"
 
 namespace auvnet::learn::align2d {

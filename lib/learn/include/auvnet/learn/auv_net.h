@@ -34,11 +34,23 @@ struct AuvNetImpl : torch::nn::Module {
   // points [P, 3], normals [P, 3] of the shape coded by `code` -> uv, masks, every chart's output.
   AuvNetOutput forward(const ShapeCode& code, const torch::Tensor& points, const torch::Tensor& normals);
 
+  // Generator k's output [P, 9] at uv [P, 2] for the shape coded by `code`, through the frequency
+  // bands opened so far.
+  torch::Tensor render_chart(int k, const torch::Tensor& uv, const ShapeCode& code);
+
+  // How far the generators' frequency bands are open, in bands (frequency_encoding.h): all of them
+  // unless the trainer's schedule says otherwise.
+  void set_band_progress(double progress) { band_progress_ = progress; }
+  double band_progress() const { return band_progress_; }
+
   ModelOptions options;
   Encoder encoder{nullptr};
   UvMapper uv_mapper{nullptr};
   Masker masker{nullptr};
   std::vector<BasisGenerator> generators;
+
+ private:
+  double band_progress_;
 };
 TORCH_MODULE(AuvNet);
 

@@ -17,7 +17,8 @@ struct BasisGeneratorImpl : torch::nn::Module {
   torch::Tensor forward(const torch::Tensor& uv);
 
   // The generator's output for one shape: sigmoid(basis [P, bases] x coefficients [bases, 9]),
-  // channels RGB, (normal + 1) / 2, xyz + 0.5.  coefficients: [bases * 9], row-major [bases, 9].
+  // channels RGB, (normal + 1) / 2, xyz + 0.5.  coefficients: [bases * 9], row-major [bases, 9];
+  // uv [P, inputs] as forward's.
   torch::Tensor render(const torch::Tensor& uv, const torch::Tensor& coefficients);
 
   int bases;

@@ -32,6 +32,9 @@ struct ModelOptions {
   int masker_layers = 3;
   MaskerKind masker = MaskerKind::two_charts;
   std::vector<GeneratorOptions> generators = {{1024, 64}, {128, 16}};
+  // Sine and cosine bands of uv the basis generators read beside uv (frequency_encoding.h), opened
+  // by the schedule's `bands`; 0: uv alone, as the paper.
+  int generator_octaves = 0;
 
   int charts() const { return static_cast<int>(generators.size()); }
   // Coefficients the encoder predicts: basis count x 9 channels, summed over the generators.

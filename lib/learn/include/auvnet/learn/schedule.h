@@ -11,6 +11,10 @@ struct Stage {
   LossWeights weights;
   // "Set w_p to 0 after E epochs in the first stage": the prior's epochs, -1 for the whole stage.
   int prior_epochs = -1;
+  // The share of the generators' frequency bands open at the end of the stage (0 to 1), reached
+  // evenly over its epochs from the previous stage's share (the first stage holds its own).
+  // Moot without ModelOptions::generator_octaves.
+  double bands = 1;
 };
 
 struct Schedule {
@@ -19,6 +23,7 @@ struct Schedule {
   int total_epochs() const;
   int stage_of(int epoch) const;               // 0-based stage of a 0-based epoch
   LossWeights weights_at(int epoch) const;     // with w_p zeroed past the stage's prior epochs
+  double bands_at(int epoch) const;            // the share of the bands open during `epoch` (Stage::bands)
   // Every stage's epochs (and prior epochs) times f, rounded, at least 1.
   Schedule scaled(double f) const;
   // Every stage's prior lengthened to at least `min_steps` steps of `steps_per_epoch` (and the

@@ -1,10 +1,10 @@
-#include "auvnet/learn/align2d/frequency_encoding.h"
+#include "auvnet/learn/frequency_encoding.h"
 
 #include <algorithm>
 #include <cmath>
 #include <vector>
 
-namespace auvnet::learn::align2d {
+namespace auvnet::learn {
 
 torch::Tensor encode_frequencies(const torch::Tensor& uv, int octaves, double progress) {
   std::vector<torch::Tensor> parts = {uv};
@@ -18,4 +18,4 @@ torch::Tensor encode_frequencies(const torch::Tensor& uv, int octaves, double pr
   return torch::cat(parts, 1);
 }
 
-}  // namespace auvnet::learn::align2d
+}  // namespace auvnet::learn
