@@ -31,6 +31,7 @@ TEST(Align2dFrequencies, BandsOpenOneAfterTheOther) {
   const torch::Tensor full = auvnet::learn::encode_frequencies(uv, 3, 3);
   const torch::Tensor closed = auvnet::learn::encode_frequencies(uv, 3, 0);
   EXPECT_TRUE(torch::equal(closed.slice(1, 0, 2), uv));
+  EXPECT_TRUE(torch::equal(auvnet::learn::encode_frequencies(uv, 0, 0), uv));  // no bands: uv itself
   EXPECT_TRUE(torch::all(closed.slice(1, 2) == 0).item<bool>());
   // 1.5 bands: the first fully open, the second at the window's middle (weight 1/2), the third shut.
   const torch::Tensor half = auvnet::learn::encode_frequencies(uv, 3, 1.5);

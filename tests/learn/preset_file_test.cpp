@@ -66,9 +66,9 @@ TEST(PresetFile, ReadsEveryTable) {
   EXPECT_DOUBLE_EQ(p.schedule.stages[0].weights.xyz, 10);
   EXPECT_EQ(p.model.generator_octaves, 0);  // not given: uv alone, as the paper
   EXPECT_EQ(p.schedule.stages[0].bands, 1);
-  const learn::LearnPreset banded = learn::parse_learn_preset(
-      replaced(replaced(kValid, "[model]", "[model]\ngenerator_octaves = 6"), "prior_epochs = 1", "prior_epochs = 1\nbands = 0.5"),
-      "test.toml");
+  const std::string banded_text = replaced(replaced(kValid, "[model]", "[model]\ngenerator_octaves = 6"),
+                                           "prior_epochs = 1", "prior_epochs = 1\nbands = 0.5");
+  const learn::LearnPreset banded = learn::parse_learn_preset(banded_text, "test.toml");
   EXPECT_EQ(banded.model.generator_octaves, 6);
   EXPECT_DOUBLE_EQ(banded.schedule.stages[0].bands, 0.5);
 }

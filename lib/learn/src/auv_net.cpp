@@ -11,7 +11,8 @@ AuvNetImpl::AuvNetImpl(const ModelOptions& model_options)
   uv_mapper = register_module("uv_mapper", UvMapper(options));
   masker = register_module("masker", Masker(options));
   for (size_t k = 0; k < options.generators.size(); ++k) {
-    generators.push_back(register_module("generator" + std::to_string(k), BasisGenerator(options.generators[k], encoded_size(options.generator_octaves))));
+    const BasisGenerator generator(options.generators[k], encoded_size(options.generator_octaves));
+    generators.push_back(register_module("generator" + std::to_string(k), generator));
   }
 }
 
@@ -37,8 +38,7 @@ AuvNetOutput AuvNetImpl::forward(const ShapeCode& code, const torch::Tensor& poi
 }
 
 torch::Tensor AuvNetImpl::render_chart(int k, const torch::Tensor& uv, const ShapeCode& code) {
-  const int octaves = options.generator_octaves;
-  const torch::Tensor input = octaves == 0 ? uv : encode_frequencies(uv, octaves, band_progress_);
+  const torch::Tensor input = encode_frequencies(uv, options.generator_octaves, band_progress_);
   return generators[static_cast<size_t>(k)]->render(input, generator_coefficients(code, k));
 }
 

@@ -7,6 +7,7 @@
 namespace auvnet::learn {
 
 torch::Tensor encode_frequencies(const torch::Tensor& uv, int octaves, double progress) {
+  if (octaves == 0) return uv;
   std::vector<torch::Tensor> parts = {uv};
   for (int k = 0; k < octaves; ++k) {
     const double open = std::clamp(progress - k, 0.0, 1.0);

@@ -30,7 +30,7 @@ AlignNetImpl::AlignNetImpl(const AlignNetOptions& net_options)
 }
 
 torch::Tensor AlignNetImpl::basis(const torch::Tensor& uv) {
-  return generator->forward(options.octaves == 0 ? uv : encode_frequencies(uv, options.octaves, band_progress_));
+  return generator->forward(encode_frequencies(uv, options.octaves, band_progress_));
 }
 
 std::pair<torch::Tensor, torch::Tensor> AlignNetImpl::encode(const torch::Tensor& images) {

@@ -9,10 +9,10 @@
 
 namespace auvnet::learn {
 
-// Writes `archive` to `file` (its folder made if needed) through memory (LibTorch's own file writer reports a full disk from
-// its destructor, which ends the process) and a temporary name beside it, renamed into place: a
-// crash or a full disk never leaves a broken or temporary file behind. Throws LearnError
-// "FILE: cannot write the WHAT (why)".
+// Writes `archive` to `file` (its folder made if needed) through memory (LibTorch's own file
+// writer reports a full disk from its destructor, which ends the process) and a temporary name
+// beside it, renamed into place: a crash or a full disk never leaves a broken or temporary file
+// behind. Throws LearnError "FILE: cannot write the WHAT (why)".
 void write_archive(torch::serialize::OutputArchive& archive, const std::filesystem::path& file, const std::string& what);
 
 }  // namespace auvnet::learn

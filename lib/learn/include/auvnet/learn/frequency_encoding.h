@@ -12,7 +12,7 @@ namespace auvnet::learn {
 
 // uv [P, 2] -> [P, 2 + 4 * octaves]: uv, then sin(2^k pi uv) and cos(2^k pi uv) for k < octaves,
 // band k weighted by (1 - cos(pi * clamp(progress - k, 0, 1))) / 2. progress >= octaves: every
-// band fully open; 0: uv alone counts (the bands are all zero).
+// band fully open; 0: uv alone counts (the bands are all zero). octaves 0: uv itself.
 torch::Tensor encode_frequencies(const torch::Tensor& uv, int octaves, double progress);
 
 inline int encoded_size(int octaves) { return 2 + 4 * octaves; }
