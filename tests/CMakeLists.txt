@@ -143,6 +143,7 @@ set_tests_properties(svr_render_cli PROPERTIES TIMEOUT 120)
 # Evaluation: IoU, label transfer (images, nearest points, every one-shot method), UV distortion and
 # overlap with known answers.
 add_executable(eval_tests
+  eval/chair_prior_test.cpp
   eval/eval_run_test.cpp
   eval/iou_test.cpp
   eval/labels_test.cpp
@@ -155,7 +156,8 @@ add_executable(eval_tests
 )
 # learn/: the tiny preset, and learn_io to train the tiny run that eval_run_test evaluates.
 target_include_directories(eval_tests PRIVATE geometry learn)
-target_compile_definitions(eval_tests PRIVATE AUVNET_SHARED_DATA_DIR="${AUVNET_SHARED_DATA_DIR}")
+target_compile_definitions(eval_tests PRIVATE AUVNET_SHARED_DATA_DIR="${AUVNET_SHARED_DATA_DIR}"
+  AUVNET_SAMPLE_DATA_DIR="${AUVNET_SAMPLE_DATA_DIR}")
 target_link_libraries(eval_tests PRIVATE auvnet::eval auvnet::learn_io auvnet::geometry opencv_core opencv_imgproc
   nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
 gtest_discover_tests(eval_tests DISCOVERY_TIMEOUT 60)

@@ -86,6 +86,11 @@ int main(int argc, char** argv) {
       auvnet::texture::write_results_page(options.images / "index.html", page);
       std::printf("images: %s\n", (options.images / "index.html").c_str());
     }
+    // As auv-preprocess: the others are scored, and the status says that not every shape was.
+    if (!report.failed.empty()) {
+      std::fprintf(stderr, "%zu shapes could not be evaluated (listed above and in the report)\n", report.failed.size());
+      return 1;
+    }
     return 0;
   });
 }

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "auvnet/eval/error.h"
 #include "auvnet/eval/uv_distortion.h"
 #include "auvnet/geometry/dataset.h"
 #include "auvnet/texture/chart_frames.h"
@@ -194,6 +195,51 @@ TEST(EvaluateRun, EachShapeIsEvaluatedOnceAndTheTablesHoldTheExemplarsScores) {
     EXPECT_DOUBLE_EQ(json["exemplars"][0]["part_mean"][m][0].get<double>(), a.part_mean[m][0]);
   }
   EXPECT_EQ(json["shapes"][1]["name"], "tall");
+}
+
+TEST(EvaluateRun, AShapeThatCannotBeEvaluatedIsLeftOutAndTheOthersAreScored) {
+  // Three boxes mapped by the tiny run's encoder; the third's label file is damaged.
+  const TinyLabelledRun& tiny = tiny_labelled_run();
+  const test::ScratchDir dir;
+  test::write_plain_obj(dir / "in/long.obj", test::box({0, 0, 0}, {3, 1, 1}));
+  test::write_plain_obj(dir / "in/tall.obj", test::box({0, 0, 0}, {2, 1, 2}));
+  test::write_plain_obj(dir / "in/wide.obj", test::box({0, 0, 0}, {2, 1, 3}));
+  test::preprocess_for_tiny_preset(dir / "in", dir / "data");
+  for (const std::string name : {"long", "tall"}) write_box_labels(dir / "labels" / (name + ".json"));
+  test::write_file(dir / "labels/wide.json", R"({"part_names": ["top", "sides"], "face_labels": [1, 1)");
+  EvalOptions options;
+  options.run = tiny.run;
+  options.dataset = dir / "data";
+  options.labels_dir = dir / "labels";
+  options.exemplars = {"long"};
+  options.shape = small_evaluation();
+  std::vector<std::string> messages;
+  EvalCallbacks callbacks;
+  callbacks.message = [&](const std::string& text) { messages.push_back(text); };
+  const EvalReport report = evaluate_run(options, callbacks);
+  ASSERT_EQ(report.failed.size(), 1u);
+  EXPECT_EQ(report.failed[0].name, "wide");
+  EXPECT_NE(report.failed[0].reason.find("wide.json"), std::string::npos) << report.failed[0].reason;
+  ASSERT_EQ(report.shapes.size(), 2u);
+  ASSERT_EQ(report.exemplars.size(), 1u);
+  for (const auto& values : report.exemplars[0].shape_mean) EXPECT_EQ(values.size(), 1u);  // tall alone
+  EXPECT_NE(report_markdown(report).find("- wide: "), std::string::npos);
+  EXPECT_EQ(nlohmann::json::parse(report_json(report))["failed"][0]["name"], "wide");
+  // The shares of the points per chart sum to 1 on every shape.
+  for (const ShapeSummary& s : report.shapes) {
+    double sum = 0;
+    for (double share : s.quality.point_share_per_chart) sum += share;
+    EXPECT_NEAR(sum, 1.0, 1e-9) << s.name;
+  }
+
+  // With the exemplar's own labels damaged too, one shape is left: no evaluation, and the error says why.
+  test::write_file(dir / "labels/long.json", "{");
+  try {
+    evaluate_run(options, callbacks);
+    ADD_FAILURE() << "expected EvalError";
+  } catch (const EvalError& e) {
+    EXPECT_NE(std::string(e.what()).find("fewer than two"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

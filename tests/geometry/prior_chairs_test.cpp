@@ -148,7 +148,10 @@ PriorTargets chair_targets(const PointCloud& cloud) {
 }
 
 TEST(PriorChairs, SeatHeightIsTheTopOfTheSeatColumn) {
-  EXPECT_EQ(chair_seat_height(cloud_of(synthetic_chair()), "chair-0042"), 0.0f);
+  const SeatHeight seat = chair_seat_height(cloud_of(synthetic_chair()), "chair-0042");
+  EXPECT_EQ(seat.y, 0.0f);
+  EXPECT_EQ(seat.widen, 1.0f);
+  EXPECT_TRUE(chair_targets(cloud_of(synthetic_chair())).note.empty());
 }
 
 TEST(PriorChairs, SeatColumnBoundsAreStrict) {
@@ -159,10 +162,10 @@ TEST(PriorChairs, SeatColumnBoundsAreStrict) {
   samples.push_back({v3(0.0f, 0.045f, 0.0f), up});
   samples.push_back({v3(0.05f, 0.03f, 0.05f), up});
   samples.push_back({v3(0.05f, 0.03f, -0.05f), up});
-  EXPECT_EQ(chair_seat_height(cloud_of(samples), "chair-0042"), 0.0f);
+  EXPECT_EQ(chair_seat_height(cloud_of(samples), "chair-0042").y, 0.0f);
   // A cushion point just inside the corner of the column raises it.
   samples.push_back({v3(std::nextafter(0.1f, 0.0f), 0.02f, std::nextafter(-0.05f, 0.0f)), up});
-  EXPECT_EQ(chair_seat_height(cloud_of(samples), "chair-0042"), 0.02f);
+  EXPECT_EQ(chair_seat_height(cloud_of(samples), "chair-0042").y, 0.02f);
 }
 
 TEST(PriorChairs, SeatHeightMovesTheBandAndTheTarget) {
@@ -210,18 +213,75 @@ TEST(PriorChairs, EveryQuadrantIsUsedAndNothingIsNaN) {
   for (int c = 0; c < 4; ++c) EXPECT_GT(targets.masks.col(c).sum(), 0.0f) << "chart " << c;
 }
 
-TEST(PriorChairs, EmptySeatColumnThrowsNamingTheShape) {
-  const PointCloud no_seat = cloud_of(chair_back_and_legs());
-  for (const PointCloud& cloud : {no_seat, PointCloud{}}) {
-    try {
-      chair_targets(cloud);
-      ADD_FAILURE() << "expected GeometryError";
-    } catch (const GeometryError& error) {
-      const std::string message = error.what();
-      EXPECT_NE(message.find("chair-0042"), std::string::npos) << message;
-      EXPECT_NE(message.find("0 < x < 0.1"), std::string::npos) << message;
-    }
+// A ring seat: the slab of synthetic_chair with a square hole around the seat column.
+std::vector<Sample> ring_seat_chair() {
+  std::vector<Sample> samples = chair_back_and_legs();
+  add_box(samples, {-0.25, -0.05, -0.25}, {-0.1, 0.0, 0.25}, 0.05);  // behind the hole
+  add_box(samples, {0.15, -0.05, -0.25}, {0.25, 0.0, 0.25}, 0.05);   // in front of it
+  add_box(samples, {-0.1, -0.05, -0.25}, {0.15, 0.0, -0.1}, 0.05);   // beside it, right
+  add_box(samples, {-0.1, -0.05, 0.1}, {0.15, 0.0, 0.25}, 0.05);     // beside it, left
+  return samples;
+}
+
+TEST(PriorChairs, AHoleInTheSeatTakesTheSeatFromItsRim) {
+  // The paper's column (0 < x < 0.1, |z| < 0.05) is empty; grown 4 times it reaches the rim at
+  // |z| = 0.1 (strictly inside |z| < 0.2) and x = -0.1, 0.15, whose top is the seat, y = 0.
+  const PointCloud cloud = cloud_of(ring_seat_chair());
+  const SeatHeight seat = chair_seat_height(cloud, "ring-seat");
+  EXPECT_EQ(seat.y, 0.0f);
+  EXPECT_EQ(seat.widen, 4.0f);
+  const PriorTargets targets = find_prior("shapenet-chairs").compute(cloud, "ring-seat");
+  EXPECT_NE(targets.note.find("grown 4 times"), std::string::npos) << targets.note;
+  // The same targets as the whole slab gives wherever the points are the same: the band is the
+  // seat's, not the back's top.
+  const PriorTargets whole = chair_targets(cloud_of(synthetic_chair()));
+  const Eigen::Index shared = static_cast<Eigen::Index>(chair_back_and_legs().size());
+  EXPECT_EQ(targets.masks.topRows(shared), whole.masks.topRows(shared));
+  EXPECT_EQ(targets.uv.topRows(shared), whole.uv.topRows(shared));
+}
+
+TEST(PriorChairs, NoSeatAtAllStillGivesTargetsAndSaysSo) {
+  // Back and legs only (a frame without its slab): the column grown 8 times meets the back first,
+  // whose top is then the seat height, so the upper band is the back's top 0.2 and the rest lies
+  // below it. Training goes on; the note is the shape's warning in auv-preprocess.
+  const PointCloud cloud = cloud_of(chair_back_and_legs());
+  const PriorTargets targets = chair_targets(cloud);
+  EXPECT_EQ(chair_seat_height(cloud, "chair-0042").y, 0.5f);
+  EXPECT_EQ(chair_seat_height(cloud, "chair-0042").widen, 8.0f);
+  EXPECT_NE(targets.note.find("grown 8 times"), std::string::npos) << targets.note;
+  EXPECT_TRUE(targets.uv.allFinite());
+  for (Eigen::Index i = 0; i < cloud.size(); ++i) {
+    const bool upper = targets.masks(i, kA) + targets.masks(i, kB) > 0;
+    EXPECT_EQ(upper, cloud.points(i, 1) > 0.5f - 0.2f) << "point " << i;
   }
+}
+
+TEST(PriorChairs, NoPointsThrowsNamingTheShape) {
+  try {
+    chair_targets(PointCloud{});
+    ADD_FAILURE() << "expected GeometryError";
+  } catch (const GeometryError& error) {
+    EXPECT_NE(std::string(error.what()).find("chair-0042"), std::string::npos) << error.what();
+  }
+}
+
+TEST(PriorChairs, OtherPointsGetTheTargetsOfTheShapesOwnSeatAndTop) {
+  // Points queried apart from the shape (a mesh's face centres in auv-eval) take the seat height
+  // and top of the shape's points: the same targets as if they were among them. Alone, these two
+  // would put the seat at their own column point, y = -0.3, and the leg point in the upper band.
+  const PointCloud shape = cloud_of(synthetic_chair());
+  const std::vector<Sample> probe_samples = {{v3(0.2f, -0.3f, 0.2f), v3(-1, 0, 0)},    // a leg, below the band
+                                             {v3(0.05f, -0.3f, 0.0f), v3(0, -1, 0)}};  // under the seat
+  const PointCloud probes = cloud_of(probe_samples);
+  const Prior& prior = find_prior("shapenet-chairs");
+  const PriorTargets at = prior.targets_at(shape, probes, "chair-0042");
+  std::vector<Sample> with = synthetic_chair();
+  with.insert(with.end(), probe_samples.begin(), probe_samples.end());
+  const PriorTargets together = prior.compute(cloud_of(with), "chair-0042");
+  EXPECT_EQ(at.masks, together.masks.bottomRows(2));
+  EXPECT_EQ(at.uv, together.uv.bottomRows(2));
+  EXPECT_EQ(at.masks(0, kC), 1.0f);
+  EXPECT_EQ(prior.compute(probes, "chair-0042").masks(0, kA), 1.0f);
 }
 
 }  // namespace

@@ -143,9 +143,16 @@ EvalReport evaluate_run(const EvalOptions& options, const EvalCallbacks& callbac
   EvalReport report;
   for (size_t i = 0; i < entries.size(); ++i) {
     const geometry::ManifestEntry& entry = entries[i];
-    shapes.push_back(evaluate_shape(mapper, frames, dataset / entry.file, labels_file(options, entry), options.shape,
-                                    exemplars.count(entry.name) > 0,
-                                    [&](const std::string& w) { say(entry.name + ": " + w); }));
+    try {
+      shapes.push_back(evaluate_shape(mapper, frames, dataset / entry.file, labels_file(options, entry), options.shape,
+                                      exemplars.count(entry.name) > 0,
+                                      [&](const std::string& w) { say(entry.name + ": " + w); }));
+    } catch (const std::exception& e) {
+      report.failed.push_back({entry.name, e.what()});
+      say(entry.name + ": left out: " + e.what());
+      if (callbacks.on_shape) callbacks.on_shape(entry.name, i + 1, entries.size());
+      continue;
+    }
     const ShapeEval& shape = shapes.back();
     ShapeSummary summary;
     summary.name = shape.name;
@@ -154,6 +161,11 @@ EvalReport evaluate_run(const EvalOptions& options, const EvalCallbacks& callbac
     summary.quality = shape.quality;
     report.shapes.push_back(summary);
     if (callbacks.on_shape) callbacks.on_shape(entry.name, i + 1, entries.size());
+  }
+  if (shapes.size() < 2) {
+    throw EvalError(dataset.string() + ": " + std::to_string(report.failed.size()) + " of " +
+                    std::to_string(entries.size()) + " shapes could not be evaluated, fewer than two are left" +
+                    (report.failed.empty() ? "" : " (first: " + report.failed.front().name + ": " + report.failed.front().reason + ")"));
   }
   report.part_names = shapes.front().part_names;
   const texture::ChartFrames prior_frame = prior_frames(shapes, mapper.charts());
@@ -168,7 +180,7 @@ EvalReport evaluate_run(const EvalOptions& options, const EvalCallbacks& callbac
     write_label_pngs(options.images, shapes[i].name, "prior", labels.prior);
     for (const std::string& name : diagnosed) {
       const auto target = std::find_if(shapes.begin(), shapes.end(), [&](const ShapeEval& s) { return s.name == name; });
-      if (target->name == shapes[i].name) continue;
+      if (target == shapes.end() || target->name == shapes[i].name) continue;  // left out, or the exemplar itself
       write_png(options.images / ("diagnosis-" + shapes[i].name + "-to-" + name + ".png"),
                 diagnosis_sheet(shapes[i], labels, *target));
     }
@@ -218,6 +230,10 @@ std::string report_markdown(const EvalReport& report) {
     md += format(" %.3f ± %.3f |", mean, spread);
   }
   md += "\n";
+  if (!report.failed.empty()) {
+    md += "\nLeft out (" + std::to_string(report.failed.size()) + " shapes that could not be evaluated):\n\n";
+    for (const FailedShape& f : report.failed) md += "- " + f.name + ": " + f.reason + "\n";
+  }
 
   // UV quality: medians (and means) over the shapes of each shape's figure.
   const size_t charts = report.shapes.empty() ? 0 : report.shapes.front().quality.utilisation_per_chart.size();
@@ -239,14 +255,19 @@ std::string report_markdown(const EvalReport& report) {
     row("texel utilisation, chart " + std::to_string(k) + ", %",
         [k](const UvQuality& q) { return q.utilisation_per_chart[k]; }, 100);
   }
-  md += "\nPer shape:\n\n| shape | faces matched | area mean / p95 | angle mean / p95 | flipped % | overlap % | utilisation % |\n"
-        "|---|---|---|---|---|---|---|\n";
+  for (size_t k = 0; k < charts; ++k) {
+    row("points in chart " + std::to_string(k) + ", %", [k](const UvQuality& q) { return q.point_share_per_chart[k]; }, 100);
+  }
+  md += "\nPer shape:\n\n| shape | faces matched | area mean / p95 | angle mean / p95 | flipped % | overlap % | utilisation % "
+        "| points per chart % |\n|---|---|---|---|---|---|---|---|\n";
   for (const auto& s : report.shapes) {
     const UvQuality& q = s.quality;
     md += "| " + s.name + " |" + format(" %.1f%% |", 100.0 * double(s.matched_faces) / double(std::max(1L, s.faces))) +
           format(" %.3f / %.3f |", q.area_mean, q.area_p95) + format(" %.3f / %.3f |", q.angle_mean, q.angle_p95) +
           format(" %.2f |", 100 * q.flipped_share) + format(" %.2f |", 100 * q.overlap);
     for (size_t k = 0; k < q.utilisation_per_chart.size(); ++k) md += format(k ? " / %.1f" : " %.1f", 100 * q.utilisation_per_chart[k]);
+    md += " |";
+    for (size_t k = 0; k < q.point_share_per_chart.size(); ++k) md += format(k ? " / %.1f" : " %.1f", 100 * q.point_share_per_chart[k]);
     md += " |\n";
   }
   return md;
@@ -279,8 +300,11 @@ std::string report_json(const EvalReport& report) {
                               {"angle_mean", number(q.angle_mean)}, {"angle_p95", number(q.angle_p95)},
                               {"flipped_share", q.flipped_share}, {"collapsed_share", q.collapsed_share},
                               {"overlap", q.overlap}, {"overlap_per_chart", numbers(q.overlap_per_chart)},
-                              {"utilisation_per_chart", numbers(q.utilisation_per_chart)}});
+                              {"utilisation_per_chart", numbers(q.utilisation_per_chart)},
+                              {"point_share_per_chart", numbers(q.point_share_per_chart)}});
   }
+  json["failed"] = nlohmann::json::array();
+  for (const FailedShape& f : report.failed) json["failed"].push_back({{"name", f.name}, {"reason", f.reason}});
   return json.dump(2) + "\n";
 }
 

@@ -162,6 +162,8 @@ ShapeEval evaluate_shape(const texture::SurfaceMapper& mapper, const texture::Ch
   for (const texture::ChartTexture& chart : aligned.charts) {
     shape.quality.utilisation_per_chart.push_back(double(cv::countNonZero(chart.face >= 0)) / double(chart.face.total()));
   }
+  shape.quality.point_share_per_chart.assign(static_cast<size_t>(mapper.charts()), 0.0);
+  for (Eigen::Index i = 0; i < n; ++i) shape.quality.point_share_per_chart.at(static_cast<size_t>(shape.learned_chart[i])) += 1.0 / double(n);
 
   if (keep_mesh) {
     shape.face_labels = face_labels;
@@ -173,7 +175,9 @@ ShapeEval evaluate_shape(const texture::SurfaceMapper& mapper, const texture::Ch
         if (face >= 0 && face < mesh.F.rows()) shape.face_labels[face] = labels.point_labels[p];
       }
     }
-    // The prior's map of the mesh: its chart rule at each face centre, its UV target at each vertex.
+    // The prior's map of the mesh: its chart rule at each face centre, its UV target at each vertex,
+    // with what the rule takes from the whole shape (a chair's seat height) measured on the stored
+    // points, as in training: the mesh's face centres alone may find another seat, or none.
     const geometry::Prior& prior = geometry::find_prior(record.prior);
     geometry::PointCloud centres;
     centres.points.resize(mesh.F.rows(), 3);
@@ -182,7 +186,7 @@ ShapeEval evaluate_shape(const texture::SurfaceMapper& mapper, const texture::Ch
       centres.points.row(f) = ((mesh.V.row(mesh.F(f, 0)) + mesh.V.row(mesh.F(f, 1)) + mesh.V.row(mesh.F(f, 2))) / 3.0).cast<float>();
       centres.normals.row(f) = geometry::face_normal(mesh, f).transpose().cast<float>();
     }
-    const geometry::PriorTargets at_faces = prior.compute(centres, record.name);
+    const geometry::PriorTargets at_faces = prior.targets_at(record.cloud, centres, record.name);
     shape.prior_face_chart.resize(mesh.F.rows());
     for (Eigen::Index f = 0; f < mesh.F.rows(); ++f) {
       Eigen::Index chart = 0;
@@ -193,7 +197,7 @@ ShapeEval evaluate_shape(const texture::SurfaceMapper& mapper, const texture::Ch
     vertices.points = mesh.V.cast<float>();
     vertices.normals = geometry::PointMatrix::Zero(mesh.V.rows(), 3);
     vertices.normals.col(1).setOnes();  // the UV target depends on the position alone
-    shape.prior_vertex_uv = prior.compute(vertices, record.name).uv.cast<double>();
+    shape.prior_vertex_uv = prior.targets_at(record.cloud, vertices, record.name).uv.cast<double>();
     shape.aligned = std::move(aligned);
   }
   return shape;

@@ -86,6 +86,7 @@ StageTimes preprocess_shape(const ShapeSource& source, const std::filesystem::pa
   if (!settings.prior.empty()) {
     record.prior = settings.prior;
     record.prior_targets = find_prior(settings.prior).compute(record.cloud, source.name);
+    if (!record.prior_targets.note.empty()) warn("prior " + settings.prior + ": " + record.prior_targets.note);
   }
   times.prior = clock.lap();
 

@@ -58,11 +58,13 @@ bool shapenet_car_front(const Eigen::RowVector3f& p, const Eigen::RowVector3f& n
 }
 
 // Two-chart targets: masks column 0 is the front rule (basis generator 0), column 1 its
-// complement; the UV target is the point's (u_axis, v_axis) coordinates.
+// complement; the UV target is the point's (u_axis, v_axis) coordinates. Nothing is taken from
+// the whole shape, so its points are only checked.
 //   cloud  #P points and unit normals in the dataset's normalised frame
 //   returns masks #P by 2 one-hot, uv #P by 2
 template <FrontRule front, int u_axis, int v_axis>
-PriorTargets two_chart_prior(const PointCloud& cloud, const std::string& shape) {
+PriorTargets two_chart_prior(const PointCloud& shape_points, const PointCloud& cloud, const std::string& shape) {
+  check_prior_input(shape_points, shape);
   check_prior_input(cloud, shape);
   PriorTargets targets;
   targets.masks.resize(cloud.size(), 2);

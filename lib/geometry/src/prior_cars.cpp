@@ -25,17 +25,19 @@ Eigen::Vector2f outward(float x, float y) {
 
 }  // namespace
 
-PriorTargets car_sides_prior(const PointCloud& cloud, const std::string& shape) {
+PriorTargets car_sides_prior(const PointCloud& shape_points, const PointCloud& cloud, const std::string& shape) {
+  check_prior_input(shape_points, shape);
   check_prior_input(cloud, shape);
   PriorTargets targets;
   targets.masks.resize(cloud.size(), 2);
   targets.uv.resize(cloud.size(), 2);
-  if (cloud.size() == 0) return targets;
-  const Eigen::RowVector3f lo = cloud.points.colwise().minCoeff(), hi = cloud.points.colwise().maxCoeff();
+  if (cloud.size() == 0 || shape_points.size() == 0) return targets;
+  const Eigen::RowVector3f lo = shape_points.points.colwise().minCoeff(), hi = shape_points.points.colwise().maxCoeff();
   const Eigen::RowVector3f centre = (lo + hi) / 2.0f;
   const Eigen::RowVector3f half = ((hi - lo) / 2.0f).cwiseMax(1e-6f);
   for (Eigen::Index i = 0; i < cloud.size(); ++i) {
-    const Eigen::RowVector3f p = (cloud.points.row(i) - centre).cwiseQuotient(half);  // box-scaled, [-1, 1]^3
+    // box-scaled, [-1, 1]^3 for the shape's own points
+    const Eigen::RowVector3f p = (cloud.points.row(i) - centre).cwiseQuotient(half);
     const float left = p.z() > 0.0f ? 1.0f : 0.0f;
     targets.masks(i, 0) = left;
     targets.masks(i, 1) = 1.0f - left;

@@ -19,9 +19,15 @@ constexpr float kColumnMaxX = 0.1f;     // seat column: 0 < x < 0.1
 constexpr float kColumnHalfZ = 0.05f;   // seat column: -0.05 < z < 0.05
 constexpr double kViewAboveTop = 0.05;  // p_y' = p_y - p_max - 0.05
 constexpr float kSeatBand = 0.2f;       // m'' = p_y > p_seat - 0.2
+// The seat column grown up to 32 times (3.2 by 3.2) covers the whole unit cube.
+constexpr float kMaxWiden = 32.0f;
 
-bool in_seat_column(const Eigen::RowVector3f& p) {
-  return p.x() > 0.0f && p.x() < kColumnMaxX && p.z() > -kColumnHalfZ && p.z() < kColumnHalfZ;
+// Whether p lies in the seat column 0 < x < 0.1, -0.05 < z < 0.05 grown `widen` times about its
+// centre line (x = 0.05, z = 0); widen = 1 is the paper's column.
+bool in_seat_column(const Eigen::RowVector3f& p, float widen) {
+  const float half_x = kColumnMaxX / 2.0f;  // written as bounds so widen = 1 compares as the paper does
+  const float lo_x = half_x - widen * half_x, hi_x = half_x + widen * half_x, half_z = widen * kColumnHalfZ;
+  return p.x() > lo_x && p.x() < hi_x && p.z() > -half_z && p.z() < half_z;
 }
 
 // m': whether the surface at p faces the view point (0, p_max + 0.05, 0) just above the chair,
@@ -50,31 +56,40 @@ Eigen::RowVector2f radial_uv(const Eigen::RowVector3f& p, float seat) {
 
 }  // namespace
 
-float chair_seat_height(const PointCloud& cloud, const std::string& shape) {
-  float seat = -std::numeric_limits<float>::infinity();
-  bool found = false;
-  for (Eigen::Index i = 0; i < cloud.size(); ++i) {
-    const Eigen::RowVector3f p = cloud.points.row(i);
-    if (!in_seat_column(p)) continue;
-    seat = std::max(seat, p.y());
-    found = true;
+SeatHeight chair_seat_height(const PointCloud& cloud, const std::string& shape) {
+  // A chair with a hole or a gap where the column stands (a ring seat, slats, a sling) has its
+  // seat around the column: growing the column until it meets the surface finds the seat's
+  // nearest rim, the highest place a sitter's weight rests on near the centre. Each doubling is
+  // tried in turn so the paper's column wins whenever it holds a point.
+  for (float widen = 1.0f; widen <= kMaxWiden; widen *= 2.0f) {
+    bool found = false;
+    float seat = -std::numeric_limits<float>::infinity();
+    for (Eigen::Index i = 0; i < cloud.size(); ++i) {
+      const Eigen::RowVector3f p = cloud.points.row(i);
+      if (!in_seat_column(p, widen)) continue;
+      seat = std::max(seat, p.y());
+      found = true;
+    }
+    if (found) return {seat, widen};
   }
-  if (!found) {
-    throw GeometryError("shape '" + shape +
-                        "': the shapenet-chairs prior finds the seat height in the column "
-                        "0 < x < 0.1, -0.05 < z < 0.05, but no point lies there (is the chair "
-                        "facing +x, up +y, centred in the unit cube, and does it have a seat?)");
-  }
-  return seat;
+  throw GeometryError("shape '" + shape + "': the shapenet-chairs prior finds no point to take the seat height from " +
+                      "(the shape has no points)");
 }
 
-PriorTargets chair_prior(const PointCloud& cloud, const std::string& shape) {
+PriorTargets chair_prior(const PointCloud& shape_points, const PointCloud& cloud, const std::string& shape) {
+  check_prior_input(shape_points, shape);
   check_prior_input(cloud, shape);
-  const float seat = chair_seat_height(cloud, shape);  // non-empty from here on
-  const float top = cloud.points.col(1).maxCoeff();
+  const SeatHeight seat_height = chair_seat_height(shape_points, shape);  // non-empty from here on
+  const float seat = seat_height.y;
+  const float top = shape_points.points.col(1).maxCoeff();
   const float band_bottom = seat - kSeatBand;
 
   PriorTargets targets;
+  if (seat_height.widen > 1.0f) {
+    targets.note = "no point in the seat column 0 < x < 0.1, -0.05 < z < 0.05 (a hole or a gap in the seat, or "
+                   "a chair not facing +x?): the seat height " + std::to_string(seat) +
+                   " is taken from the column grown " + std::to_string(int(seat_height.widen)) + " times about its centre";
+  }
   targets.masks.resize(cloud.size(), 4);
   targets.uv.resize(cloud.size(), 2);
   for (Eigen::Index i = 0; i < cloud.size(); ++i) {

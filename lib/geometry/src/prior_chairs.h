@@ -14,16 +14,25 @@
 
 namespace auvnet::geometry {
 
-// p_seat^y: the highest point in the column 0 < x < 0.1, -0.05 < z < 0.05 (strict bounds).
+struct SeatHeight {
+  float y = 0;        // p_seat^y
+  float widen = 1;    // how many times the column was grown to hold a point: 1 = the paper's
+};
+
+// p_seat^y: the highest point in the column 0 < x < 0.1, -0.05 < z < 0.05 (strict bounds); where
+// no point lies there (a hole in the seat), in the column grown 2, 4, ... 32 times about its
+// centre line x = 0.05, z = 0, the first that holds a point.
 //   cloud  #P points of a chair facing +x, up +y, in the unit cube
-//   returns the seat height
-// Throws GeometryError naming `shape` when no point lies in the column.
-float chair_seat_height(const PointCloud& cloud, const std::string& shape);
+//   returns the seat height and the growth used
+// Throws GeometryError naming `shape` when the cloud is empty.
+SeatHeight chair_seat_height(const PointCloud& cloud, const std::string& shape);
 
 // The "shapenet-chairs" prior.
-//   cloud  #P points with unit normals, chair facing +x, up +y, in the unit cube
-//   returns masks #P by 4 (columns a, b, c, d above), uv #P by 2 the radial target t_i
-// Throws GeometryError naming `shape` on bad input or an empty seat column.
-PriorTargets chair_prior(const PointCloud& cloud, const std::string& shape);
+//   shape_points  the chair's points, which give its seat height and top (p_max^y)
+//   cloud         #P points with unit normals, chair facing +x, up +y, in the unit cube
+//   returns masks #P by 4 (columns a, b, c, d above), uv #P by 2 the radial target t_i, and a
+//           note when the seat column had to be grown
+// Throws GeometryError naming `shape` on bad input or no points.
+PriorTargets chair_prior(const PointCloud& shape_points, const PointCloud& cloud, const std::string& shape);
 
 }  // namespace auvnet::geometry

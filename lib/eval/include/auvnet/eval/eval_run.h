@@ -35,10 +35,16 @@ struct ShapeSummary {
   UvQuality quality;
 };
 
+struct FailedShape {
+  std::string name;
+  std::string reason;  // the error that stopped its evaluation
+};
+
 struct EvalReport {
   std::vector<std::string> part_names;
   std::vector<ShapeSummary> shapes;
   std::vector<ExemplarScores> exemplars;
+  std::vector<FailedShape> failed;  // shapes that could not be evaluated, left out of every figure
 };
 
 struct EvalCallbacks {
@@ -46,8 +52,10 @@ struct EvalCallbacks {
   std::function<void(const std::string& shape, size_t done, size_t total)> on_shape;
 };
 
-// Throws EvalError (or a lower layer's error) for a bad run, dataset, label file or shape name;
-// a shape without a label file is left out with a message.
+// Throws EvalError (or a lower layer's error) for a bad run, dataset or shape name; a shape
+// without a label file is left out with a message, and a shape whose evaluation fails (a
+// damaged shape file, labels that do not fit its mesh) is left out and listed in `failed`, so one
+// shape never takes the evaluation down. Throws when fewer than two shapes are left.
 EvalReport evaluate_run(const EvalOptions& options, const EvalCallbacks& callbacks);
 
 // The report's tables in Markdown: IoU (mean and spread over exemplars, per part and mean) for

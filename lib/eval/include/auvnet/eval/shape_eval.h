@@ -28,6 +28,9 @@ struct UvQuality {
   double flipped_share = 0, collapsed_share = 0;                      // shares of the surface area
   double overlap = 0;  // uv_overlap.h mesh_overlap: the points through the aligned mesh's UVs, all charts
   std::vector<double> overlap_per_chart, utilisation_per_chart;       // utilisation: covered texels / all
+  // The share of the evaluated points the learned map puts into each chart: a chart that holds
+  // nothing on most shapes has collapsed, whatever its texels show.
+  std::vector<double> point_share_per_chart;
 };
 
 struct ShapeEval {

@@ -16,6 +16,9 @@ using UvMatrix = Eigen::Matrix<float, Eigen::Dynamic, 2, Eigen::RowMajor>;
 struct PriorTargets {
   MaskMatrix masks;  // #P by charts, each entry 0 or 1, each row sums to 1
   UvMatrix uv;       // #P by 2 target UV coordinates
+  // How the rule had to be read on this shape where the paper's reading finds nothing (a chair
+  // whose seat column is empty: the column widened); empty when it applied as written.
+  std::string note;
 };
 
 struct Prior {
@@ -23,9 +26,14 @@ struct Prior {
   int charts = 2;           // number of chart masks (basis generators): 2, or 4 for chairs
   std::string uv_target;    // which UV target applies, e.g. "(x, z)"
   std::string description;  // the mask rule in one line
-  // Computes the targets for one shape's points (in the dataset's normalised frame); `shape`
-  // names the shape in errors.
-  PriorTargets (*compute)(const PointCloud& cloud, const std::string& shape) = nullptr;
+  // The targets at the points `at` of one shape, in the dataset's normalised frame, with the
+  // quantities the rule takes from the whole shape (its box, a chair's seat height and top)
+  // measured on `shape_points`, so that any points of a shape (a mesh's face centres) get the
+  // prior that its stored points were trained with; `shape` names the shape in errors.
+  PriorTargets (*targets_at)(const PointCloud& shape_points, const PointCloud& at, const std::string& shape) = nullptr;
+
+  // The targets of a shape's own points: targets_at(cloud, cloud, shape).
+  PriorTargets compute(const PointCloud& cloud, const std::string& shape) const { return targets_at(cloud, cloud, shape); }
 };
 
 // Every registered prior, in a fixed order.
