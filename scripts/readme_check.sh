@@ -143,9 +143,9 @@ if ((quick)); then
   done
 fi
 # The pages the README promises, opened from the disk in headless Chromium where it is installed:
-# no error logged, every view drew its car (tests/viewer/view_page.js; screenshots in the work folder).
+# no error logged, every view drew its shape (tests/viewer/view_page.js; screenshots in the work folder).
 pages=()
-for page in out/export/index.html out/transfer/index.html; do
+for page in out/export/index.html out/transfer/index.html out/chair-export/index.html out/chair-transfer/index.html; do
   [[ -f $work/$page ]] || { echo "readme_check: the README's commands wrote no $page" >&2; exit 1; }
   pages+=("$work/$page" "$work/$(dirname "$page" | tr / -).png")
 done
