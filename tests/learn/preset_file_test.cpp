@@ -126,6 +126,15 @@ TEST(PresetFile, EveryShippedPresetLoadsAndFitsItsPrior) {
   const learn::LearnPreset cars = learn::load_learn_preset("cpu-cars");
   EXPECT_EQ(cars.prior, "cars-sides");
   EXPECT_EQ(cars.model.charts(), 2);
+  // The chairs' default: the paper's chair model and prior, a prior long enough for the chair
+  // masker to learn the seat band (docs/results.md, chairs), no frequency bands (they blurred legs).
+  const learn::LearnPreset cpu_chairs = learn::load_learn_preset("cpu-chairs");
+  EXPECT_EQ(cpu_chairs.prior, "shapenet-chairs");
+  EXPECT_EQ(cpu_chairs.model.masker, learn::MaskerKind::chair);
+  EXPECT_EQ(cpu_chairs.training.min_prior_steps, 800);
+  EXPECT_EQ(cpu_chairs.model.generator_octaves, 0);
+  EXPECT_EQ(cpu_chairs.schedule.stages[0].prior_epochs, 20);
+  EXPECT_GT(cpu_chairs.schedule.stages.back().weights.prior, 0);  // the anchor
 }
 
 // The tools built in this tree read the source tree's presets (an installed library reads those of
