@@ -15,7 +15,7 @@ struct EvalOptions {
   std::filesystem::path run;
   std::filesystem::path dataset;   // empty: the run's
   // Where each shape's labels are: LABELS_DIR/NAME.json when labels_dir is set, else the file
-  // `labels_name` beside the shape's source mesh (the VDrift cars' parts.json).
+  // `labels_name` beside the shape's source mesh (the VDrift cars' and Sweet Home 3D chairs' parts.json).
   std::filesystem::path labels_dir;
   std::string labels_name = "parts.json";
   std::vector<std::string> exemplars;  // empty: `exemplar_count` shapes drawn with the seed

@@ -5,7 +5,7 @@
 // or
 //   { "part_names": [...], "point_labels": [...] }   one label per stored point of the dataset shape
 // Labels are indices into part_names; -1 marks an unlabelled face or point (left out of the score).
-// The VDrift cars' parts.json is the first form (extra keys are ignored).
+// The VDrift cars' and the Sweet Home 3D chairs' parts.json are the first form (extra keys are ignored).
 #include <Eigen/Core>
 #include <filesystem>
 #include <string>
