@@ -32,6 +32,7 @@ done
 # (auv-synth train). The README's own value is replaced, or the flag added.
 QUICK=(
   "auv-fit --epochs-scale 0.01"
+  "auv-fit --min-prior-steps 40"
   "auv-export --size 256"
   "auv-transfer --epochs 1"
   "auv-transfer --size 256"

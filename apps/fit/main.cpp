@@ -46,6 +46,9 @@ int main(int argc, char** argv) {
   app.add_option("--preset", options.preset, "Preset name (data/configs/NAME.toml) or .toml path");
   app.add_option("--out", options.run, "Run folder")->required();
   app.add_option("--epochs-scale", options.epochs_scale, "Multiply every stage's epochs by this")->capture_default_str();
+  app.add_option("--min-prior-steps", options.min_prior_steps,
+                 "At least this many steps of the prior however short the schedule (default: the preset's)")
+      ->check(CLI::NonNegativeNumber);
   app.add_option("--threads", threads, "CPU threads for LibTorch")->capture_default_str()->check(positive);
   app.add_option("--device", device, "cpu, cuda or cuda:N")->capture_default_str();
   app.add_option("--seed", options.seed, "Seed of the initial weights and of every random choice")->capture_default_str();

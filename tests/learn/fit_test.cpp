@@ -73,6 +73,29 @@ TEST(Fit, ThePriorsMinimumCountsStepsSoSeveralShapesAStepLengthenItInEpochs) {
   }
 }
 
+TEST(Fit, TheOptionsMinimumOfPriorStepsReplacesThePresetsAndIsKeptOnResume) {
+  auvnet::test::ScratchDir dir;
+  learn::FitOptions options = auvnet::test::write_tiny_run_inputs(dir);
+  std::string preset = auvnet::test::kTinyPreset;
+  preset.replace(preset.find("weights = { color = 1, normal = 0.1, xyz = 10"), 0, "prior_epochs = 1\n");
+  preset.replace(preset.find("checkpoint_every = 1"), 0, "min_prior_steps = 4\n");
+  auvnet::test::write_file(dir / "steps.toml", preset);
+  options.preset = (dir / "steps.toml").string();
+  options.min_prior_steps = 6;  // 3 epochs of the two shapes instead of the preset's 2
+  std::string said;
+  learn::FitCallbacks callbacks;
+  callbacks.message = [&](const std::string& line) { said += line + "\n"; };
+  callbacks.should_stop = [&] { return lines(options.run / "losses.jsonl") >= 2; };
+  ASSERT_EQ(learn::fit(options, callbacks), learn::FitResult::stopped);
+  EXPECT_NE(said.find("the prior runs 3 epochs instead of 1: at least 6 steps"), std::string::npos) << said;
+  // Resumed without the option, the run keeps its own: 3 + 1 epochs in all.
+  learn::FitOptions resume;
+  resume.run = options.run;
+  resume.resume = true;
+  ASSERT_EQ(learn::fit(resume, {}), learn::FitResult::finished);
+  EXPECT_EQ(lines(options.run / "losses.jsonl"), 4);
+}
+
 TEST(Fit, ARankOutsideItsGroupIsRefusedBeforeAnythingIsWritten) {
   auvnet::test::ScratchDir dir;
   learn::FitOptions options = auvnet::test::write_tiny_run_inputs(dir);

@@ -30,12 +30,18 @@ RunSettings start_run(const FitOptions& o, const LearnPreset& preset, bool write
     throw LearnError(o.run.string() + ": already holds a run; continue it with --resume or choose another --out");
   }
   if (o.dataset.empty()) throw LearnError("a new run needs a dataset");
-  const RunSettings s{fs::absolute(o.dataset).lexically_normal(), preset.name, o.epochs_scale, o.seed};
+  RunSettings s;
+  s.dataset = fs::absolute(o.dataset).lexically_normal();
+  s.preset_name = preset.name;
+  s.epochs_scale = o.epochs_scale;
+  s.seed = o.seed;
+  s.min_prior_steps = o.min_prior_steps;
   if (!write) return s;
   fs::create_directories(o.run);
   write_text(preset_copy(o.run), preset.text);
-  const json settings = {{"format", "auvnet-run"}, {"version", 1}, {"dataset", s.dataset.string()},
-                         {"preset", s.preset_name}, {"epochs_scale", s.epochs_scale}, {"seed", s.seed}};
+  json settings = {{"format", "auvnet-run"}, {"version", 1}, {"dataset", s.dataset.string()},
+                   {"preset", s.preset_name}, {"epochs_scale", s.epochs_scale}, {"seed", s.seed}};
+  if (s.min_prior_steps >= 0) settings["min_prior_steps"] = s.min_prior_steps;
   write_text(o.run / "run.json", settings.dump(2) + "\n");
   write_text(o.run / "losses.jsonl", "");
   return s;
@@ -103,6 +109,7 @@ FitResult fit(const FitOptions& o, const FitCallbacks& caller) {
   TrainingOptions training = preset.training;
   training.seed = settings.seed;
   training.shapes_per_step = o.shapes_per_step;
+  if (settings.min_prior_steps >= 0) training.min_prior_steps = settings.min_prior_steps;
   const Schedule scaled = preset.schedule.scaled(settings.epochs_scale);
   // Steps, not epochs, split the charts: with several shapes a step (ranks, shapes_per_step) an epoch has fewer.
   const Schedule schedule = scaled.with_min_prior_steps(

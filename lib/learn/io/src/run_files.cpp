@@ -48,6 +48,13 @@ RunSettings parse_run_settings(const std::string& text, const fs::path& file) {
   const json& seed = key_of(j, "seed", file);
   if (!seed.is_number_unsigned()) throw LearnError(file.string() + ": 'seed' must be an integer from 0 to 2^64 - 1");
   s.seed = seed.get<std::uint64_t>();
+  if (j.contains("min_prior_steps")) {
+    const json& steps = j["min_prior_steps"];
+    if (!steps.is_number_unsigned() || steps.get<std::uint64_t>() > std::uint64_t(std::numeric_limits<int>::max())) {
+      throw LearnError(file.string() + ": 'min_prior_steps' must be an integer from 0");
+    }
+    s.min_prior_steps = steps.get<int>();
+  }
   return s;
 }
 

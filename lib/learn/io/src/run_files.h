@@ -15,10 +15,12 @@ struct RunSettings {
   std::string preset_name;
   double epochs_scale = 1;
   std::uint64_t seed = 0;
+  int min_prior_steps = -1;  // auv-fit --min-prior-steps, kept for resume; -1: the preset's
 };
 
 // run.json's text. Throws LearnError naming `file` and the key that is missing or of the wrong
-// type or range (epochs_scale must be positive and finite, seed an integer from 0 to 2^64 - 1).
+// type or range (epochs_scale must be positive and finite, seed an integer from 0 to 2^64 - 1,
+// the optional min_prior_steps an integer from 0).
 RunSettings parse_run_settings(const std::string& text, const std::filesystem::path& file);
 
 // The lines of losses.jsonl (`text`) whose epoch is before `epochs_done`. A torn last line (a

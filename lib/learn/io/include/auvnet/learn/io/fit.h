@@ -24,6 +24,7 @@ struct FitOptions {
   std::string preset;             // name or .toml; on resume, empty means the run's copy
   double epochs_scale = 1.0;      // ignored on resume (the run's is kept)
   std::uint64_t seed = 0;         // ignored on resume
+  int min_prior_steps = -1;       // >= 0: instead of the preset's [training] min_prior_steps; ignored on resume
   bool resume = false;
   torch::Device device = torch::kCPU;
   int preview_shapes = 4;         // the first shapes of the dataset, shown in every preview
