@@ -191,7 +191,7 @@ TEST(PriorRegistry, EveryNameIsFoundAndComplete) {
     EXPECT_EQ(prior.charts, name == "shapenet-chairs" ? 4 : 2) << name;
     EXPECT_FALSE(prior.uv_target.empty()) << name;
     EXPECT_FALSE(prior.description.empty()) << name;
-    EXPECT_NE(prior.targets_at, nullptr) << name;
+    EXPECT_NE(prior.rule, nullptr) << name;
   }
 }
 

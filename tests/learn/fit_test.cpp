@@ -20,6 +20,17 @@ int lines(const fs::path& file) {
   return n;
 }
 
+// The tiny run's inputs with a preset whose first stage has a 1-epoch prior and min_prior_steps = 4.
+learn::FitOptions tiny_run_with_prior_minimum(const auvnet::test::ScratchDir& dir) {
+  learn::FitOptions options = auvnet::test::write_tiny_run_inputs(dir);
+  std::string preset = auvnet::test::kTinyPreset;
+  preset.replace(preset.find("weights = { color = 1, normal = 0.1, xyz = 10"), 0, "prior_epochs = 1\n");
+  preset.replace(preset.find("checkpoint_every = 1"), 0, "min_prior_steps = 4\n");
+  auvnet::test::write_file(dir / "steps.toml", preset);
+  options.preset = (dir / "steps.toml").string();
+  return options;
+}
+
 }  // namespace
 
 TEST(Fit, WritesARunAndResumesIt) {
@@ -52,12 +63,7 @@ TEST(Fit, WritesARunAndResumesIt) {
 
 TEST(Fit, ThePriorsMinimumCountsStepsSoSeveralShapesAStepLengthenItInEpochs) {
   auvnet::test::ScratchDir dir;
-  learn::FitOptions options = auvnet::test::write_tiny_run_inputs(dir);
-  std::string preset = auvnet::test::kTinyPreset;
-  preset.replace(preset.find("weights = { color = 1, normal = 0.1, xyz = 10"), 0, "prior_epochs = 1\n");
-  preset.replace(preset.find("checkpoint_every = 1"), 0, "min_prior_steps = 4\n");
-  auvnet::test::write_file(dir / "steps.toml", preset);
-  options.preset = (dir / "steps.toml").string();
+  learn::FitOptions options = tiny_run_with_prior_minimum(dir);
   for (const int shapes_per_step : {1, 2}) {
     options.run = dir / ("run-" + std::to_string(shapes_per_step));
     options.shapes_per_step = shapes_per_step;
@@ -75,12 +81,7 @@ TEST(Fit, ThePriorsMinimumCountsStepsSoSeveralShapesAStepLengthenItInEpochs) {
 
 TEST(Fit, TheOptionsMinimumOfPriorStepsReplacesThePresetsAndIsKeptOnResume) {
   auvnet::test::ScratchDir dir;
-  learn::FitOptions options = auvnet::test::write_tiny_run_inputs(dir);
-  std::string preset = auvnet::test::kTinyPreset;
-  preset.replace(preset.find("weights = { color = 1, normal = 0.1, xyz = 10"), 0, "prior_epochs = 1\n");
-  preset.replace(preset.find("checkpoint_every = 1"), 0, "min_prior_steps = 4\n");
-  auvnet::test::write_file(dir / "steps.toml", preset);
-  options.preset = (dir / "steps.toml").string();
+  learn::FitOptions options = tiny_run_with_prior_minimum(dir);
   options.min_prior_steps = 6;  // 3 epochs of the two shapes instead of the preset's 2
   std::string said;
   learn::FitCallbacks callbacks;

@@ -147,19 +147,17 @@ EvalReport evaluate_run(const EvalOptions& options, const EvalCallbacks& callbac
       shapes.push_back(evaluate_shape(mapper, frames, dataset / entry.file, labels_file(options, entry), options.shape,
                                       exemplars.count(entry.name) > 0,
                                       [&](const std::string& w) { say(entry.name + ": " + w); }));
+      const ShapeEval& shape = shapes.back();
+      ShapeSummary summary;
+      summary.name = shape.name;
+      summary.faces = shape.faces;
+      summary.matched_faces = shape.matched_faces;
+      summary.quality = shape.quality;
+      report.shapes.push_back(summary);
     } catch (const std::exception& e) {
       report.failed.push_back({entry.name, e.what()});
       say(entry.name + ": left out: " + e.what());
-      if (callbacks.on_shape) callbacks.on_shape(entry.name, i + 1, entries.size());
-      continue;
     }
-    const ShapeEval& shape = shapes.back();
-    ShapeSummary summary;
-    summary.name = shape.name;
-    summary.faces = shape.faces;
-    summary.matched_faces = shape.matched_faces;
-    summary.quality = shape.quality;
-    report.shapes.push_back(summary);
     if (callbacks.on_shape) callbacks.on_shape(entry.name, i + 1, entries.size());
   }
   if (shapes.size() < 2) {

@@ -11,10 +11,13 @@
 #include "auvnet/geometry/error.h"
 #include "prior_cars.h"
 #include "prior_chairs.h"
-#include "prior_check.h"
 
 namespace auvnet::geometry {
 
+namespace {
+
+// Throws GeometryError naming `shape` unless the cloud has one normal per point and every
+// position and normal is finite (a prior never turns bad input into NaN targets).
 void check_prior_input(const PointCloud& cloud, const std::string& shape) {
   if (cloud.normals.rows() != cloud.points.rows()) {
     throw GeometryError("shape '" + shape + "': prior needs one normal per point, got " +
@@ -28,8 +31,6 @@ void check_prior_input(const PointCloud& cloud, const std::string& shape) {
     }
   }
 }
-
-namespace {
 
 // Whether point p with unit normal n belongs to the "front" chart (mask column 0).
 using FrontRule = bool (*)(const Eigen::RowVector3f& p, const Eigen::RowVector3f& n);
@@ -59,13 +60,11 @@ bool shapenet_car_front(const Eigen::RowVector3f& p, const Eigen::RowVector3f& n
 
 // Two-chart targets: masks column 0 is the front rule (basis generator 0), column 1 its
 // complement; the UV target is the point's (u_axis, v_axis) coordinates. Nothing is taken from
-// the whole shape, so its points are only checked.
+// the whole shape.
 //   cloud  #P points and unit normals in the dataset's normalised frame
 //   returns masks #P by 2 one-hot, uv #P by 2
 template <FrontRule front, int u_axis, int v_axis>
-PriorTargets two_chart_prior(const PointCloud& shape_points, const PointCloud& cloud, const std::string& shape) {
-  check_prior_input(shape_points, shape);
-  check_prior_input(cloud, shape);
+PriorTargets two_chart_prior(const PointCloud&, const PointCloud& cloud, const std::string&) {
   PriorTargets targets;
   targets.masks.resize(cloud.size(), 2);
   targets.uv.resize(cloud.size(), 2);
@@ -82,6 +81,12 @@ PriorTargets two_chart_prior(const PointCloud& shape_points, const PointCloud& c
 constexpr int kX = 0, kY = 1, kZ = 2;
 
 }  // namespace
+
+PriorTargets Prior::targets_at(const PointCloud& shape_points, const PointCloud& at, const std::string& shape) const {
+  check_prior_input(shape_points, shape);
+  if (&at != &shape_points) check_prior_input(at, shape);
+  return rule(shape_points, at, shape);
+}
 
 const std::vector<Prior>& prior_table() {
   static const std::vector<Prior> table = {

@@ -5,7 +5,6 @@
 #include <Eigen/Core>
 #include <cmath>
 
-#include "prior_check.h"
 
 namespace auvnet::geometry {
 
@@ -25,9 +24,7 @@ Eigen::Vector2f outward(float x, float y) {
 
 }  // namespace
 
-PriorTargets car_sides_prior(const PointCloud& shape_points, const PointCloud& cloud, const std::string& shape) {
-  check_prior_input(shape_points, shape);
-  check_prior_input(cloud, shape);
+PriorTargets car_sides_prior(const PointCloud& shape_points, const PointCloud& cloud, const std::string&) {
   PriorTargets targets;
   targets.masks.resize(cloud.size(), 2);
   targets.uv.resize(cloud.size(), 2);

@@ -29,7 +29,7 @@ namespace auvnet::geometry {
 //   shape_points  the shape's points, whose box scales every point
 //   cloud         #P points with unit normals, car facing +x, up +y, in the unit cube
 //   returns       masks #P by 2 one-hot (left, right), uv #P by 2
-// Throws GeometryError naming `shape` on bad input (see check_prior_input).
+// On input checked by Prior::targets_at.
 PriorTargets car_sides_prior(const PointCloud& shape_points, const PointCloud& cloud, const std::string& shape);
 
 }  // namespace auvnet::geometry

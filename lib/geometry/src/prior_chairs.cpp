@@ -77,8 +77,6 @@ SeatHeight chair_seat_height(const PointCloud& cloud, const std::string& shape) 
 }
 
 PriorTargets chair_prior(const PointCloud& shape_points, const PointCloud& cloud, const std::string& shape) {
-  check_prior_input(shape_points, shape);
-  check_prior_input(cloud, shape);
   const SeatHeight seat_height = chair_seat_height(shape_points, shape);  // non-empty from here on
   const float seat = seat_height.y;
   const float top = shape_points.points.col(1).maxCoeff();

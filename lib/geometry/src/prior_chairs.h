@@ -10,7 +10,6 @@
 #include <string>
 
 #include "auvnet/geometry/prior.h"
-#include "prior_check.h"
 
 namespace auvnet::geometry {
 
@@ -32,7 +31,7 @@ SeatHeight chair_seat_height(const PointCloud& cloud, const std::string& shape);
 //   cloud         #P points with unit normals, chair facing +x, up +y, in the unit cube
 //   returns masks #P by 4 (columns a, b, c, d above), uv #P by 2 the radial target t_i, and a
 //           note when the seat column had to be grown
-// Throws GeometryError naming `shape` on bad input or no points.
+// On input checked by Prior::targets_at; throws GeometryError naming `shape` when it has no points.
 PriorTargets chair_prior(const PointCloud& shape_points, const PointCloud& cloud, const std::string& shape);
 
 }  // namespace auvnet::geometry

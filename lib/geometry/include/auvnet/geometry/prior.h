@@ -26,11 +26,15 @@ struct Prior {
   int charts = 2;           // number of chart masks (basis generators): 2, or 4 for chairs
   std::string uv_target;    // which UV target applies, e.g. "(x, z)"
   std::string description;  // the mask rule in one line
+  // The rule on input that targets_at has checked.
+  PriorTargets (*rule)(const PointCloud& shape_points, const PointCloud& at, const std::string& shape) = nullptr;
+
   // The targets at the points `at` of one shape, in the dataset's normalised frame, with the
   // quantities the rule takes from the whole shape (its box, a chair's seat height and top)
   // measured on `shape_points`, so that any points of a shape (a mesh's face centres) get the
-  // prior that its stored points were trained with; `shape` names the shape in errors.
-  PriorTargets (*targets_at)(const PointCloud& shape_points, const PointCloud& at, const std::string& shape) = nullptr;
+  // prior that its stored points were trained with. Throws GeometryError naming `shape` unless
+  // both clouds have one normal per point and every position and normal is finite.
+  PriorTargets targets_at(const PointCloud& shape_points, const PointCloud& at, const std::string& shape) const;
 
   // The targets of a shape's own points: targets_at(cloud, cloud, shape).
   PriorTargets compute(const PointCloud& cloud, const std::string& shape) const { return targets_at(cloud, cloud, shape); }
